@@ -1,0 +1,118 @@
+"""The ``braille-sim`` command. Subcommands register here; bad input ends in one line, no traceback."""
+import argparse
+import difflib
+import json
+import sys
+
+from controller.config import ConfigError, load_config
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a 'did you mean' for unknown options and one-line errors."""
+
+    def error(self, message):
+        if "unrecognized arguments" in message:
+            known = [s for p in _all_parsers(self) for a in p._actions for s in a.option_strings]
+            bad = message.split(":", 1)[1].split()
+            hints = [difflib.get_close_matches(b.split("=")[0], known, n=1) for b in bad]
+            hint = "".join(f" (did you mean {h[0]}?)" for h in hints if h)
+            message += hint
+        self.exit(2, f"braille-sim: error: {message}\n")
+
+
+def _all_parsers(parser):
+    """The parser and its subcommands' parsers (unknown options surface at the top level)."""
+    found = [parser]
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                found += _all_parsers(sub)
+    return found
+
+
+def _positive_float(name):
+    def parse(text):
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"{name} must be positive, got {text}")
+        return value
+    return parse
+
+
+def _float(text):
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+
+
+def _add_dot(sub):
+    p = sub.add_parser("dot", help="characterize one dot by finite elements (fabrication, "
+                       "critical pressure, critical field, blocking force)")
+    p.add_argument("--config", metavar="FILE", help="device configuration (YAML); default: shipped")
+    p.add_argument("--thickness-mm", type=_positive_float("--thickness-mm"))
+    p.add_argument("--prestretch", type=_positive_float("--prestretch"))
+    p.add_argument("--diameter-mm", type=_positive_float("--diameter-mm"))
+    p.add_argument("--pressure-kPa", type=_float, action="append", default=[], metavar="DP",
+                   help="also compute B_c (and F for DP > 0) at this pressure difference; repeatable")
+    p.add_argument("--sweep", type=int, default=0, metavar="N",
+                   help="sweep B_c over dP in (-P_cr, P_cr) and F over [0, P_cr) with N levels")
+    p.add_argument("--mesh-level", type=int, default=0, choices=range(0, 3),
+                   help="0: production mesh; each level halves the elements in both directions")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--save", metavar="FILE", help="save the full characterization (JSON)")
+    p.add_argument("--plot", metavar="DIR", help="write PNG figures of the curves into DIR")
+    p.set_defaults(run=_run_dot)
+
+
+def _run_dot(args):
+    import dataclasses
+    from dotfe import characterize
+    from controller.report import dot_report, dot_summary_json, plot_dot
+    cfg = load_config(args.config)
+    changes = {k: v for k, v in (("thickness", args.thickness_mm), ("diameter", args.diameter_mm))
+               if v is not None}
+    changes = {k: v * 1e-3 for k, v in changes.items()}
+    if args.prestretch is not None:
+        changes["prestretch"] = args.prestretch
+    design = dataclasses.replace(cfg.dot, **changes)
+    mesh = cfg.mesh
+    for _ in range(args.mesh_level):
+        mesh = mesh.refined()
+    if args.sweep < 0 or args.sweep == 1:
+        raise ValueError("--sweep needs 0 (none) or at least 2 levels")
+    progress = None if args.json else (lambda step: print(f"  ... {step}", file=sys.stderr,
+                                                          flush=True))
+    result = characterize(design, cfg.material, mesh, pressures_kPa=args.pressure_kPa,
+                          sweep_levels=args.sweep, progress=progress)
+    if args.save:
+        result.save(args.save)
+    if args.plot:
+        plot_dot(result, args.plot)
+    print(json.dumps(dot_summary_json(result)) if args.json else dot_report(result))
+    return 0 if result.converged else 1
+
+
+def build_parser():
+    parser = _Parser(prog="braille-sim", description="Simulator of a refreshable braille display "
+                     "made of bistable hard-magnetic elastomer shells.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_dot(sub)
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.run(args)
+    except (ConfigError, ValueError, OSError) as err:
+        print(f"braille-sim: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

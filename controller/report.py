@@ -1,0 +1,70 @@
+"""Human and JSON views of results, and their figures."""
+from pathlib import Path
+
+from dotfe.characterize import (HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN)
+
+
+def dot_summary_json(r):
+    """The keys promised by the ``dot`` command's --json, with units in their names."""
+    keys = ("thickness_mm", "prestretch", "diameter_mm", "height_mid_mm", "height_top_mm",
+            "critical_pressure_kPa", "critical_field_mT", "critical_field_off_to_on_mT",
+            "blocking_force_mN", "field_sweep_pressure_kPa", "field_sweep_critical_field_mT",
+            "force_sweep_pressure_kPa", "force_sweep_blocking_force_mN",
+            "elements_through_thickness", "elements_along_radius")
+    out = {k: getattr(r, k) for k in keys}
+    out["meets"] = r.constraints()
+    out["converged"] = r.converged
+    out["failures"] = r.failures
+    return out
+
+
+def _fmt(v, spec=".3f"):
+    return "failed" if v is None else format(v, spec)
+
+
+def dot_report(r):
+    c = r.constraints()
+    mark = {True: "meets", False: "FAILS", None: "n/a"}
+    lo, hi = HEIGHT_RANGE_MM
+    lines = [
+        f"dot t = {r.thickness_mm:g} mm, lambda = {r.prestretch:g}, D = {r.diameter_mm:g} mm "
+        f"(mesh {r.elements_through_thickness} x {r.elements_along_radius} P2 cells)",
+        f"  height, top surface (finger)  {_fmt(r.height_top_mm, '.4f'):>10} mm   "
+        f"{mark[c['height']]} {lo}-{hi} mm",
+        f"  height, mid-surface           {_fmt(r.height_mid_mm, '.4f'):>10} mm",
+        f"  critical pressure P_cr        {_fmt(r.critical_pressure_kPa, '.2f'):>10} kPa",
+        f"  critical field ON->OFF (dP=0) {_fmt(r.critical_field_mT, '.1f'):>10} mT   "
+        f"{mark[c['critical_field']]} <= {MAX_CRITICAL_FIELD_MT:g} mT (axisymmetric: an upper bound)",
+        f"  critical field OFF->ON (dP=0) {_fmt(r.critical_field_off_to_on_mT, '.1f'):>10} mT",
+        f"  blocking force (dP=0)         {_fmt(r.blocking_force_mN, '.2f'):>10} mN   "
+        f"{mark[c['blocking_force']]} >= {MIN_BLOCKING_FORCE_MN:g} mN",
+    ]
+    for p, b in zip(r.field_sweep_pressure_kPa, r.field_sweep_critical_field_mT):
+        lines.append(f"  B_c at dP = {p:8.2f} kPa      {b:10.1f} mT")
+    for p, f in zip(r.force_sweep_pressure_kPa, r.force_sweep_blocking_force_mN):
+        lines.append(f"  F   at dP = {p:8.2f} kPa      {f:10.2f} mN")
+    lines.append(f"  converged: {'yes' if r.converged else 'NO'}   "
+                 f"(time {sum(r.seconds.values()):.1f} s)")
+    lines += [f"  failure: {f}" for f in r.failures]
+    return "\n".join(lines)
+
+
+def plot_dot(r, directory):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out = Path(directory)
+    out.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
+    ax[0].plot(r.profile_r_mm, r.profile_z_mm)
+    ax[0].set(xlabel="r (mm)", ylabel="z (mm)", title="fabricated mid-surface", aspect="equal")
+    ax[1].plot(r.field_path_pole_mm, r.field_path_field_mT)
+    ax[1].set(xlabel="pole deflection (mm)", ylabel="|B| (mT)", title="writing: ON to OFF")
+    ax[2].plot(r.indentation_travel_mm, r.indentation_force_mN)
+    ax[2].set(xlabel="indenter travel (mm)", ylabel="force (mN)", title="reading")
+    fig.suptitle(f"t = {r.thickness_mm:g} mm, lambda = {r.prestretch:g}, D = {r.diameter_mm:g} mm")
+    fig.tight_layout()
+    path = out / "dot.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

@@ -1,0 +1,179 @@
+"""One dot characterization: fabrication, writing, reading and pressure, as plain data.
+
+``characterize`` runs the paper's steps on one design and returns a ``Characterization``: numbers
+with their units in their names, the curves behind them, and every failure with its reason. It
+saves to and loads from JSON (no pickle): the response surface is built from these.
+"""
+import dataclasses
+import json
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dotfe.continuation import ContinuationFailure
+from dotfe.design import DotDesign, Material, MeshSpec
+from dotfe.fabrication import fabricate
+from dotfe.loading import critical_load, pressurize
+from dotfe.reading import blocking_force
+
+# braille constraints (paper section 2: World Blind Union and Library of Congress specifications)
+HEIGHT_RANGE_MM = (0.4, 0.9)
+MIN_BLOCKING_FORCE_MN = 50.0
+MAX_CRITICAL_FIELD_MT = 500.0  # upper end of the h-MRE's linear B-H range (paper section 3.2)
+
+SCHEMA = "braille-sim/dot-characterization/1"
+
+
+@dataclass
+class Characterization:
+    thickness_mm: float
+    prestretch: float
+    diameter_mm: float
+    elements_through_thickness: int
+    elements_along_radius: int
+    height_mid_mm: float = None          # mid-surface rise at the pole
+    height_top_mm: float = None          # top-surface rise at the pole: what a finger feels
+    critical_pressure_kPa: float = None  # suction that snaps the bump on its own
+    critical_field_mT: float = None      # ON -> OFF (field down) at dP = 0
+    critical_field_off_to_on_mT: float = None  # OFF -> ON (field up) at dP = 0
+    blocking_force_mN: float = None      # at dP = 0
+    # pressure sweeps: B_c(ON -> OFF) over dP in (-P_cr, P_cr), F over dP in [0, P_cr)
+    field_sweep_pressure_kPa: list = field(default_factory=list)
+    field_sweep_critical_field_mT: list = field(default_factory=list)
+    force_sweep_pressure_kPa: list = field(default_factory=list)
+    force_sweep_blocking_force_mN: list = field(default_factory=list)
+    # curves behind the numbers
+    profile_r_mm: list = field(default_factory=list)
+    profile_z_mm: list = field(default_factory=list)
+    field_path_field_mT: list = field(default_factory=list)
+    field_path_pole_mm: list = field(default_factory=list)
+    indentation_travel_mm: list = field(default_factory=list)
+    indentation_force_mN: list = field(default_factory=list)
+    folds: list = field(default_factory=list)
+    failures: list = field(default_factory=list)
+    seconds: dict = field(default_factory=dict)
+
+    @property
+    def converged(self):
+        core = (self.height_mid_mm, self.critical_pressure_kPa, self.critical_field_mT,
+                self.blocking_force_mN)
+        return not self.failures and all(v is not None for v in core)
+
+    def constraints(self):
+        """Which braille constraints the design meets at dP = 0 (None where not computed)."""
+        def check(value, ok):
+            return None if value is None else bool(ok(value))
+        lo, hi = HEIGHT_RANGE_MM
+        return {
+            "height": check(self.height_top_mm, lambda h: lo <= h <= hi),
+            "blocking_force": check(self.blocking_force_mN, lambda f: f >= MIN_BLOCKING_FORCE_MN),
+            "critical_field": check(self.critical_field_mT, lambda b: b <= MAX_CRITICAL_FIELD_MT),
+        }
+
+    def to_dict(self):
+        d = dataclasses.asdict(self)
+        d["converged"] = self.converged
+        d["schema"] = SCHEMA
+        return d
+
+    @classmethod
+    def from_dict(cls, d):
+        if d.get("schema") != SCHEMA:
+            raise ValueError(f"not a dot characterization (schema {d.get('schema')!r})")
+        names = {f.name for f in dataclasses.fields(cls)}
+        return cls(**{k: v for k, v in d.items() if k in names})
+
+    def save(self, path):
+        with open(path, "w") as fh:
+            json.dump(self.to_dict(), fh, indent=1)
+
+    @classmethod
+    def load(cls, path):
+        try:
+            with open(path) as fh:
+                return cls.from_dict(json.load(fh))
+        except json.JSONDecodeError as err:
+            raise ValueError(f"{path}: not valid JSON ({err.msg} at line {err.lineno})") from None
+
+
+def _mm(x):
+    return [round(float(v) * 1e3, 7) for v in np.atleast_1d(x)]
+
+
+class _Run:
+    """Runs steps, timing each and recording a failure instead of a number where one fails."""
+
+    def __init__(self, result, progress):
+        self.result, self.progress = result, progress
+
+    def __call__(self, name, fn, *args, **kwargs):
+        if self.progress:
+            self.progress(name)
+        t0 = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        except (ContinuationFailure, FloatingPointError, RuntimeError) as err:
+            self.result.failures.append(f"{name}: {err}")
+            return None
+        finally:
+            self.result.seconds[name] = round(time.perf_counter() - t0, 3)
+
+
+def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
+                 pressures_kPa=(), sweep_levels=0, progress=None):
+    """Characterize one dot. ``pressures_kPa`` adds B_c and F at those dP; ``sweep_levels`` > 0
+    adds sweeps of B_c over dP in (-P_cr, P_cr) and of F over [0, P_cr) with that many levels."""
+    res = Characterization(design.thickness * 1e3, design.prestretch, design.diameter * 1e3,
+                           mesh.elements_through_thickness, mesh.elements_along_radius(design))
+    run = _Run(res, progress)
+    fab = run("fabrication", fabricate, design, material, mesh)
+    if fab is None:
+        return res
+    res.height_mid_mm, res.height_top_mm = (round(h * 1e3, 6) for h in fab.heights())
+    prof = fab.profile()
+    res.profile_r_mm, res.profile_z_mm = _mm(prof[0]), _mm(prof[1])
+
+    snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure")
+    if snap is not None:
+        res.critical_pressure_kPa = round(snap.critical_load / 1e3, 5)
+        res.folds += [dict(step="pressure", load=f.load, kind=f.kind) for f in snap.folds]
+    snap = run("critical_field", critical_load, fab, fab.u_on, "field")
+    if snap is not None:
+        res.critical_field_mT = round(snap.critical_load * 1e3, 4)
+        res.field_path_field_mT = [round(b * 1e3, 4) for b in snap.loads]
+        res.field_path_pole_mm = _mm(snap.pole)
+        res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]
+    snap = run("critical_field_off_to_on", critical_load, fab, fab.u_off, "field")
+    if snap is not None:
+        res.critical_field_off_to_on_mT = round(snap.critical_load * 1e3, 4)
+    ind = run("blocking_force", blocking_force, fab, fab.u_on)
+    if ind is not None:
+        res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
+        res.indentation_travel_mm = _mm(ind.travel)
+        res.indentation_force_mN = [round(f * 1e3, 4) for f in ind.force]
+
+    levels = sorted(set(float(p) for p in pressures_kPa))
+    if sweep_levels and res.critical_pressure_kPa:
+        pcr = res.critical_pressure_kPa
+        levels += list(np.round(np.linspace(-0.9, 0.9, sweep_levels) * pcr, 3))
+    _pressure_levels(run, fab, res, sorted(set(levels)))
+    return res
+
+
+def _pressure_levels(run, fab, res, levels_kPa):
+    for p in levels_kPa:
+        if p == 0.0:
+            continue
+        u = run(f"pressurize {p:g} kPa", pressurize, fab, fab.u_on, p * 1e3)
+        if u is None:
+            continue
+        snap = run(f"critical_field at {p:g} kPa", critical_load, fab, u, "field", p * 1e3)
+        if snap is not None:
+            res.field_sweep_pressure_kPa.append(p)
+            res.field_sweep_critical_field_mT.append(round(snap.critical_load * 1e3, 4))
+        if p > 0:
+            ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3)
+            if ind is not None:
+                res.force_sweep_pressure_kPa.append(p)
+                res.force_sweep_blocking_force_mN.append(round(ind.blocking_force * 1e3, 4))

@@ -1,0 +1,220 @@
+"""Newton's method and pseudo-arclength continuation, small and visible.
+
+A ``Problem`` is a residual r(u, lam) over all dofs with some dofs held: ``fixed`` are the held
+dof indices and their values ``u_fixed(lam) = fixed0 + lam * fixed1`` (lam may move a boundary,
+as in fabrication). ``tangent(u, lam)`` returns (r, K, dr/dlam) over all dofs.
+
+``newton`` solves at fixed lam. ``trace`` follows the curve r = 0 in (u, lam) by Keller's
+pseudo-arclength method, which passes limit points of lam (the snap) and of any displacement, with
+adaptive steps and cut-backs. A step that cannot converge at the smallest step is reported as a
+``ContinuationFailure``: never a silently wrong number.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse.linalg as spla
+
+
+class ContinuationFailure(RuntimeError):
+    """A path could not be followed; the message says where and why."""
+
+
+@dataclass
+class Problem:
+    tangent: callable                 # (u, lam) -> (r, K, dr_dlam) over all dofs
+    ndofs: int
+    fixed: np.ndarray                 # held dof indices
+    fixed0: np.ndarray                # held values at lam = 0
+    fixed1: np.ndarray = None         # d(held values)/dlam
+    u_scale: float = 1.0              # displacement scale (m) of the arclength metric
+    lam_scale: float = 1.0            # load scale of the arclength metric
+    force_scale: float = 1.0          # residual scale (N) for convergence
+
+    def __post_init__(self):
+        self.free = np.setdiff1d(np.arange(self.ndofs), self.fixed)
+        if self.fixed1 is None:
+            self.fixed1 = np.zeros_like(self.fixed0)
+
+    def impose(self, u, lam):
+        u = u.copy()
+        u[self.fixed] = self.fixed0 + lam * self.fixed1
+        return u
+
+    def reduced(self, u, lam):
+        """Free-dof residual, tangent and dr/dlam (the lifting of moving held dofs included)."""
+        r, K, r_lam = self.tangent(u, lam)
+        Kff = K[self.free][:, self.free]
+        r_lam = r_lam + K @ self._lift()
+        return r[self.free], Kff.tocsc(), r_lam[self.free]
+
+    def _lift(self):
+        v = np.zeros(self.ndofs)
+        v[self.fixed] = self.fixed1
+        return v
+
+
+@dataclass
+class NewtonOptions:
+    max_iterations: int = 14
+    u_tol: float = 1e-9               # relative to u_scale
+    r_tol: float = 1e-9               # relative to force_scale
+
+
+def _converged(problem, du, r, opts):
+    return (np.max(np.abs(du)) <= opts.u_tol * problem.u_scale
+            or np.max(np.abs(r)) <= opts.r_tol * problem.force_scale)
+
+
+def newton(problem, u, lam, opts=NewtonOptions()):
+    """Solve r(u, lam) = 0 at fixed lam from the guess u; returns (u, iterations).
+
+    A step that would invert an element is halved until it does not (a guess far from
+    equilibrium, such as a mirrored state on a mesh whose diagonals are not mirrored).
+    """
+    u = problem.impose(u, lam)
+    r, K, _ = problem.reduced(u, lam)
+    for it in range(1, opts.max_iterations + 1):
+        du = spla.spsolve(K, -r)
+        if not np.all(np.isfinite(du)):
+            raise FloatingPointError("singular tangent")
+        if _converged(problem, du, r, opts):
+            u[problem.free] += du
+            return u, it
+        alpha = 1.0
+        while True:
+            trial = u.copy()
+            trial[problem.free] += alpha * du
+            try:
+                r, K, _ = problem.reduced(trial, lam)
+                break
+            except FloatingPointError:
+                alpha *= 0.5
+                if alpha < 1e-3:
+                    raise
+        u = trial
+    raise FloatingPointError(f"no convergence in {opts.max_iterations} Newton iterations")
+
+
+@dataclass
+class PathPoint:
+    u: np.ndarray
+    lam: float
+    tangent_lam: float                # d lam / ds: its sign change marks a limit point
+
+
+@dataclass
+class TraceOptions:
+    ds: float = 0.05                  # first step, in the scaled metric
+    ds_min: float = 1e-5
+    ds_max: float = 0.5
+    max_steps: int = 400
+    target_iterations: int = 4
+    newton: NewtonOptions = field(default_factory=NewtonOptions)
+
+
+class Tracer:
+    """Pseudo-arclength continuation from a converged point (u0, lam0)."""
+
+    def __init__(self, problem, opts=TraceOptions()):
+        self.p = problem
+        self.opts = opts
+        nfree = len(problem.free)
+        self.w_u = 1.0 / (problem.u_scale ** 2 * nfree)   # RMS displacement metric
+        self.w_l = 1.0 / problem.lam_scale ** 2
+
+    def _norm(self, tu, tl):
+        return np.sqrt(self.w_u * tu @ tu + self.w_l * tl * tl)
+
+    def tangent_at(self, u, lam, previous=None, direction=1.0):
+        _, K, r_lam = self.p.reduced(u, lam)
+        lu = spla.splu(K)
+        tu = -lu.solve(r_lam)
+        tl = 1.0
+        n = self._norm(tu, tl)
+        tu, tl = tu / n, tl / n
+        if previous is not None:
+            sign = np.sign(self.w_u * tu @ previous[0] + self.w_l * tl * previous[1]) or 1.0
+        else:
+            sign = direction
+        return tu * sign, tl * sign
+
+    def _corrector(self, u, lam, tu, tl, u_pred_f, lam_pred):
+        opts = self.opts.newton
+        for it in range(1, opts.max_iterations + 1):
+            r, K, r_lam = self.p.reduced(u, lam)
+            g = self.w_u * tu @ (u[self.p.free] - u_pred_f) + self.w_l * tl * (lam - lam_pred)
+            lu = spla.splu(K)
+            a, b = lu.solve(r), lu.solve(r_lam)
+            c = self.w_u * tu
+            dlam = (c @ a - g) / (self.w_l * tl - c @ b)
+            du = -a - b * dlam
+            if not (np.all(np.isfinite(du)) and np.isfinite(dlam)):
+                raise FloatingPointError("singular bordered system")
+            lam += dlam
+            u = u.copy()
+            u[self.p.free] += du
+            u = self.p.impose(u, lam)
+            if _converged(self.p, du, r, opts) and abs(dlam) <= opts.u_tol * self.p.lam_scale * 10:
+                return u, lam, it
+        raise FloatingPointError("corrector did not converge")
+
+    def trace(self, u0, lam0, stop, direction=1.0, on_point=None):
+        """Follow the path from (u0, lam0) until ``stop(point, history)`` is true.
+
+        ``direction`` is the sign of d lam/ds at the start. Returns the list of PathPoints.
+        """
+        tu, tl = self.tangent_at(u0, lam0, direction=direction)
+        history = [PathPoint(u0, lam0, tl)]
+        ds = self.opts.ds
+        u, lam = u0, lam0
+        for _ in range(self.opts.max_steps):
+            while True:
+                u_pred_f = u[self.p.free] + ds * tu
+                lam_pred = lam + ds * tl
+                guess = u.copy()
+                guess[self.p.free] = u_pred_f
+                guess = self.p.impose(guess, lam_pred)
+                try:
+                    u_new, lam_new, its = self._corrector(guess, lam_pred, tu, tl, u_pred_f, lam_pred)
+                    tu_new, tl_new = self.tangent_at(u_new, lam_new, previous=(tu, tl))
+                    break
+                except (FloatingPointError, RuntimeError, ValueError) as err:
+                    ds *= 0.5
+                    if ds < self.opts.ds_min:
+                        raise ContinuationFailure(
+                            f"path stalled at lam = {lam:.6g} after {len(history)} points: {err}")
+            u, lam, tu, tl = u_new, lam_new, tu_new, tl_new
+            point = PathPoint(u, lam, tl)
+            history.append(point)
+            if on_point is not None:
+                on_point(point)
+            if stop(point, history):
+                return history
+            if its <= self.opts.target_iterations - 1:
+                ds = min(ds * 1.5, self.opts.ds_max)
+            elif its > self.opts.target_iterations + 2:
+                ds *= 0.6
+        raise ContinuationFailure(f"no end of path after {self.opts.max_steps} steps (lam = {lam:.6g})")
+
+
+def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, opts=NewtonOptions()):
+    """Natural-parameter stepping lam_from -> lam_to with secant predictor and cut-backs."""
+    span = lam_to - lam_from
+    h = 1.0 / steps
+    s, u_prev, s_prev = 0.0, None, None
+    u = problem.impose(u, lam_from)
+    while s < 1.0 - 1e-12:
+        h = min(h, 1.0 - s)
+        guess = u if u_prev is None else u + (u - u_prev) * (h / (s - s_prev))
+        try:
+            u_new, its = newton(problem, guess, lam_from + (s + h) * span, opts)
+        except (FloatingPointError, RuntimeError, ValueError) as err:
+            h *= 0.5
+            if h < min_fraction:
+                raise ContinuationFailure(
+                    f"stepping stalled at {lam_from + s * span:.6g} (towards {lam_to:.6g}): {err}")
+            continue
+        u_prev, s_prev, u, s = u, s, u_new, s + h
+        if its <= 3:
+            h *= 1.5
+    return u

@@ -1,0 +1,113 @@
+"""What a dot is: its geometry, its material and the mesh that resolves it.
+
+Frozen dataclasses with SI fields; the ``unit`` in each field's metadata is the unit users write
+at the edges (configuration keys and CLI options), converted once on loading. Defaults are the
+paper's (Abbasi, Chen, Aymon and Reis, "Designing a braille reader using the snap buckling of
+bistable magnetic shells", sections 2, 3.3 and 5.2; ``../shared/reference``).
+"""
+import math
+from dataclasses import dataclass, field
+
+MU0 = 4e-7 * math.pi  # vacuum permeability, T m / A
+
+# The four-quadrant in-plane remanence of the paper (its equation 1: each quadrant magnetized
+# along its diagonal, towards the centre) does work in a uniform axial field only through its
+# radial component. Averaged over the azimuth, |cos(theta - 45 deg)| over a quadrant has mean
+# 2 sqrt(2) / pi, so for axisymmetric deformation the pattern acts exactly as a radial-inward
+# remanence of this fraction of B^r (DESIGN.md, "Axisymmetric reduction").
+QUADRANT_TO_RADIAL = 2.0 * math.sqrt(2.0) / math.pi
+
+
+def _positive(name, value, unit=""):
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a positive number, got {value!r}{unit}")
+
+
+@dataclass(frozen=True)
+class DotDesign:
+    """Geometry of one dot: a plate of diameter (1 + prestretch) D, clamped and pushed in to D."""
+    thickness: float = field(default=0.2e-3, metadata={"unit": "mm"})
+    prestretch: float = 0.15  # lambda = Delta D / D (paper section 5.2 uses 0.15 for Fig. 4)
+    diameter: float = field(default=1.45e-3, metadata={"unit": "mm"})  # paper section 2
+
+    def __post_init__(self):
+        _positive("thickness", self.thickness)
+        _positive("diameter", self.diameter)
+        _positive("prestretch", self.prestretch)
+        if self.thickness >= self.diameter / 2:
+            raise ValueError(f"thickness {self.thickness * 1e3:g} mm is not a plate: it must be "
+                             f"well below the radius {self.diameter * 5e2:g} mm")
+        if self.prestretch > 1.0:
+            raise ValueError(f"prestretch {self.prestretch:g} is outside the model's range (0, 1]")
+
+    @property
+    def plate_radius(self):
+        """Radius of the flat plate before it is pushed in."""
+        return 0.5 * (1.0 + self.prestretch) * self.diameter
+
+    @property
+    def clamp_radius(self):
+        return 0.5 * self.diameter
+
+    @property
+    def edge_compression_strain(self):
+        """Nominal radial strain of the edge: (plate radius - clamp radius) / plate radius."""
+        return self.prestretch / (1.0 + self.prestretch)
+
+
+@dataclass(frozen=True)
+class Material:
+    """Nearly incompressible neo-Hookean h-MRE (paper section 3.3 and 5.1)."""
+    youngs_modulus: float = field(default=1.76e6, metadata={"unit": "MPa"})
+    bulk_to_shear_ratio: float = 100.0  # "bulk modulus 100 times higher than its shear modulus"
+    remanence: float = field(default=0.1689, metadata={"unit": "T"})  # B^r = mu0 * 134.4 kA/m
+
+    def __post_init__(self):
+        _positive("youngs_modulus", self.youngs_modulus)
+        _positive("remanence", self.remanence)
+        if not self.bulk_to_shear_ratio > 2.0 / 3.0:
+            raise ValueError("bulk_to_shear_ratio must exceed 2/3 (positive Poisson ratio)")
+
+    @property
+    def shear_modulus(self):
+        return self.youngs_modulus / 3.0  # G = E/3 as in the paper (incompressible limit)
+
+    @property
+    def bulk_modulus(self):
+        return self.bulk_to_shear_ratio * self.shear_modulus
+
+    @property
+    def radial_remanence(self):
+        """Axisymmetric equivalent of the four-quadrant remanence (inward), in T."""
+        return QUADRANT_TO_RADIAL * self.remanence
+
+
+@dataclass(frozen=True)
+class MeshSpec:
+    """Structured P2 triangle mesh of the plate's (r, z) section.
+
+    Elements through the thickness control the critical field (two quadratic elements through t
+    overestimate B_c by over 10 %), so they are set directly; along the radius the count follows
+    from the largest element aspect ratio.
+    """
+    elements_through_thickness: int = 4
+    max_aspect_ratio: float = 1.0
+    imperfection_ratio: float = 0.01  # initial out-of-plane perturbation / t (paper section 5.2)
+
+    def __post_init__(self):
+        n = self.elements_through_thickness
+        if not (isinstance(n, int) and 2 <= n <= 32 and n % 2 == 0):
+            # even, so the mesh is its own mirror image and ON and OFF are exact mirrors
+            raise ValueError(f"elements_through_thickness must be an even integer from 2 to 32, got {n!r}")
+        _positive("max_aspect_ratio", self.max_aspect_ratio)
+        if not 0 < self.imperfection_ratio < 0.5:
+            raise ValueError("imperfection_ratio must lie in (0, 0.5)")
+
+    def refined(self, factor=2):
+        """The next refinement: every element split ``factor`` times in each direction."""
+        return MeshSpec(self.elements_through_thickness * factor, self.max_aspect_ratio,
+                        self.imperfection_ratio)
+
+    def elements_along_radius(self, design):
+        dz = design.thickness / self.elements_through_thickness
+        return max(8, math.ceil(design.plate_radius / (self.max_aspect_ratio * dz)))

@@ -1,0 +1,127 @@
+"""Step 1 of the paper: fabricate the shell by pushing a clamped plate's edge radially inward.
+
+A plate of radius a0 = (1 + lambda) D / 2, its edge face clamped (u_z = 0) and moved in to D / 2
+in load steps, buckles into a bump. A small reference imperfection (0.01 t at the pole, paper
+section 5.2) picks the bump; once the bump exists the imperfection is removed (the converged state
+is carried to the perfectly flat reference and re-equilibrated), so the ON and OFF states are
+exact mirror images and the later steps see a perfect plate. Should the plate fall onto the dimple
+anyway, its mirror image is the bump.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from dotfe.continuation import ContinuationFailure, Problem, newton, step_parameter
+from dotfe.mesh import build_plate_mesh
+from dotfe.model import DotModel
+
+
+@dataclass
+class Fabricated:
+    """A fabricated dot: the model on the flat reference and its ON (bump) state."""
+    design: object
+    material: object
+    mesh_spec: object
+    model: DotModel
+    u_on: np.ndarray
+
+    @property
+    def plate(self):
+        return self.model.plate
+
+    def clamped_problem(self, tangent):
+        """A problem with the fabricated boundary held: axis u_r = 0, edge pushed in and clamped."""
+        return clamped_problem(self.model, self.design, tangent, fraction=1.0)
+
+    def mirror(self, u):
+        """The mirror image z -> -z of a state (maps ON to OFF and back), re-equilibrated.
+
+        The dof locations are mirror-symmetric but the triangles' diagonals are not, so the
+        mirrored state is re-converged on this mesh (a few Newton iterations).
+        """
+        held = self.clamped_problem(_elastic(self.model))
+        return newton(held, mirror_state(self.plate, u), 0.0)[0]
+
+    @property
+    def u_off(self):
+        """The OFF (dimple) state: the mirror image of the bump."""
+        if getattr(self, "_u_off", None) is None:
+            self._u_off = self.mirror(self.u_on)
+        return self._u_off
+
+    def pole_deflection(self, u, face="mid"):
+        """Current z of the pole on the given face minus its clamp-level reference z."""
+        i = self.plate.pole(face)
+        return float(u[self.plate.z_dofs[i]])
+
+    def heights(self, u=None):
+        """(mid-surface rise at the pole, top-surface rise at the pole), in m."""
+        u = self.u_on if u is None else u
+        return self.pole_deflection(u, "mid"), self.pole_deflection(u, "top")
+
+    def profile(self, u=None, face="mid"):
+        """Current (r, z) of a face (mid, top or bottom) from axis to clamp, sorted by R."""
+        u = self.u_on if u is None else u
+        plate = self.plate
+        R, Z = plate.locations
+        z_face = {"mid": 0.0, "top": plate.thickness / 2, "bottom": -plate.thickness / 2}[face]
+        idx = np.nonzero(np.isclose(Z, z_face, atol=1e-6 * plate.thickness))[0]
+        if len(idx) == 0:  # odd element count: no row of nodes on the mid-surface
+            top, bottom = (self.profile(u, f) for f in ("top", "bottom"))
+            return 0.5 * (top + bottom)
+        idx = idx[np.argsort(R[idx])]
+        return np.vstack([R[idx] + u[plate.r_dofs[idx]], Z[idx] + u[plate.z_dofs[idx]]])
+
+
+def clamped_problem(model, design, tangent, fraction):
+    """Held dofs: u_r = 0 on the axis; on the edge u_z = 0 and u_r = -lam (a0 - D/2)."""
+    plate = model.plate
+    axis, edge = plate.axis(), plate.edge_face()
+    push = design.plate_radius - design.clamp_radius
+    fixed = np.concatenate([plate.r_dofs[axis], plate.r_dofs[edge], plate.z_dofs[edge]])
+    move = np.concatenate([np.zeros(len(axis)), -push * np.ones(len(edge)), np.zeros(len(edge))])
+    E = model.material.youngs_modulus
+    if fraction is None:       # the push is the load parameter
+        return Problem(tangent, model.ndofs, fixed, np.zeros(len(fixed)), move,
+                       u_scale=design.thickness, lam_scale=1.0,
+                       force_scale=E * design.thickness ** 2)
+    return Problem(tangent, model.ndofs, fixed, fraction * move, None,
+                   u_scale=design.thickness, lam_scale=1.0, force_scale=E * design.thickness ** 2)
+
+
+def mirror_state(plate, u):
+    perm = plate.mirror_permutation()
+    v = np.empty_like(u)
+    v[plate.r_dofs] = u[plate.r_dofs[perm]]
+    v[plate.z_dofs] = -u[plate.z_dofs[perm]]
+    return v
+
+
+def _elastic(model):
+    def tangent(u, lam):
+        r, K = model.residual(u)
+        return r, K, np.zeros_like(r)
+    return tangent
+
+
+def fabricate(design, material, mesh_spec, steps=16):
+    """Run the fabrication step; returns a ``Fabricated`` on the flat reference, in the ON state."""
+    w0 = mesh_spec.imperfection_ratio * design.thickness
+    imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
+    problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
+    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps)
+    # carry the current positions to the flat reference: u_flat = x - X_flat at every dof location
+    flat = DotModel(build_plate_mesh(design, mesh_spec), material)
+    plate = flat.plate
+    lift = np.zeros(flat.ndofs)
+    lift[plate.z_dofs] = imperfect.plate.basis.doflocs[1, plate.z_dofs] - plate.locations[1]
+    held = clamped_problem(flat, design, _elastic(flat), fraction=1.0)
+    u_flat, _ = newton(held, u + lift, 0.0)
+    fab = Fabricated(design, material, mesh_spec, flat, u_flat)
+    if fab.pole_deflection(u_flat) < 0:
+        fab.u_on, _ = newton(held, mirror_state(plate, u_flat), 0.0)
+    if fab.pole_deflection(fab.u_on) < 0.5 * w0 + 0.05 * design.thickness:
+        raise ContinuationFailure(
+            f"the plate did not buckle: pole rise {fab.pole_deflection(fab.u_on) * 1e3:.4f} mm "
+            f"at prestretch {design.prestretch:g}")
+    return fab

@@ -1,0 +1,127 @@
+"""The dot's discrete energy: elastic, hard-magnetic and pressure terms on one plate mesh.
+
+Residual and tangent of the total potential
+
+    Pi(u) = int W(F) dV  -  B int (b_r / mu0) F_zr dV  -  dP V(u)
+
+where the second term is Zhao et al.'s (2019) hard-magnetic energy -(1/mu0)(F B^r).B^a for a
+uniform axial applied field B^a = B e_z and the radial-inward remanence B^r = -b_r e_R, with
+b_r = (2 sqrt 2 / pi) B^r the exact axisymmetric equivalent of the paper's four-quadrant pattern
+(see ``design.QUADRANT_TO_RADIAL``). It is linear in F, so in a total-Lagrangian model the field
+is a dead load: a constant vector times B. Sign: field down (B < 0) favours du_z/dR > 0, the
+dimple, so it writes ON to OFF. dP is the pressure under the plate minus above it; V(u) is the
+volume under the bottom face, whose gradient is the follower pressure load and whose Hessian its
+load stiffness.
+"""
+import numpy as np
+import scipy.sparse as sp
+from skfem import BilinearForm, LinearForm
+
+from dotfe import kinematics as kin
+from dotfe.design import MU0
+from dotfe.material import min_jacobian, stress_and_tangent
+
+
+def _surface_position(w):
+    """Current (r, z) and dr/dS on the bottom face, S the reference arclength along it."""
+    x = w.x
+    tangent = np.array([-w.n[1], w.n[0]])        # along +R on the bottom face
+    grad_ur = w["u"].grad[0]
+    r = x[0] + w["u"][0]
+    z = x[1] + w["u"][1]
+    dr = tangent[0] * (1.0 + grad_ur[0]) + tangent[1] * grad_ur[1]
+    return r, z, dr, tangent
+
+
+def _along(grad, tangent):
+    return tangent[0] * grad[0] + tangent[1] * grad[1]
+
+
+@LinearForm
+def volume_gradient(v, w):
+    """dV[v] for V = int 2 pi r z dr/dS dS (the chamber's volume change, up to a constant)."""
+    r, z, dr, tangent = _surface_position(w)
+    return 2 * np.pi * (z * dr * v[0] + r * dr * v[1]
+                        + r * z * _along(v.grad[0], tangent))
+
+
+@BilinearForm
+def volume_hessian(du, v, w):
+    """d2V[du, v]: the Hessian of 2 pi r z r' in (r, z, r') is 2 pi [[0, r', z], [r', 0, r], [z, r, 0]]."""
+    r, z, dr, tangent = _surface_position(w)
+    a = (du[0], du[1], _along(du.grad[0], tangent))
+    b = (v[0], v[1], _along(v.grad[0], tangent))
+    return 2 * np.pi * (dr * (a[0] * b[1] + a[1] * b[0]) + z * (a[0] * b[2] + a[2] * b[0])
+                        + r * (a[1] * b[2] + a[2] * b[1]))
+
+
+class DotModel:
+    """Assembles residual and tangent on one ``PlateMesh`` for a given material."""
+
+    def __init__(self, plate, material):
+        self.plate = plate
+        self.material = material
+        basis = plate.basis
+        self.B = kin.gradient_operator(basis)
+        self.dV = kin.volume_weight(basis)
+        self.dofs = basis.element_dofs                      # (Nbfun, nelems)
+        nb = basis.Nbfun
+        self._rows = np.repeat(self.dofs[:, None, :], nb, axis=1).ravel()
+        self._cols = np.repeat(self.dofs[None, :, :], nb, axis=0).ravel()
+        self.G = material.shear_modulus
+        self.K = material.bulk_modulus
+        self.field_load = self._field_load()
+
+    @property
+    def ndofs(self):
+        return self.plate.ndofs
+
+    def deformation_gradient(self, u):
+        return kin.deformation_gradient(self.B, u[self.dofs])
+
+    def internal(self, u, with_tangent=True):
+        """Internal force f_int(u) and its tangent (csr) or None."""
+        F = self.deformation_gradient(u)
+        if min_jacobian(F) <= 0.0:
+            raise FloatingPointError("element inverted (det F <= 0)")
+        P, A = stress_and_tangent(F, self.G, self.K, with_tangent)
+        PdV = P * self.dV
+        f_local = np.einsum("cieq,ceq->ie", self.B, PdV)
+        f = np.bincount(self.dofs.ravel(), f_local.ravel(), minlength=self.ndofs)
+        if not with_tangent:
+            return f, None
+        AB = np.einsum("cdeq,djeq->cjeq", A * self.dV, self.B)
+        k_local = np.einsum("cieq,cjeq->ije", self.B, AB)
+        K = sp.coo_matrix((k_local.ravel(), (self._rows, self._cols)),
+                          shape=(self.ndofs, self.ndofs)).tocsr()
+        return f, K
+
+    def _field_load(self):
+        """f with residual contribution -B f: f_i = -int (b_r / mu0) dPhi_z,i/dR dV."""
+        b_r = self.material.radial_remanence
+        f_local = -np.einsum("ieq,eq->ie", self.B[2], self.dV) * b_r / MU0
+        return np.bincount(self.dofs.ravel(), f_local.ravel(), minlength=self.ndofs)
+
+    def pressure_load(self, u, with_tangent=True):
+        """dV/du and d2V/du2 on the bottom face."""
+        bottom = self.plate.bottom
+        w = {"u": bottom.interpolate(u)}
+        g = volume_gradient.assemble(bottom, **w)
+        H = volume_hessian.assemble(bottom, **w) if with_tangent else None
+        return g, H
+
+    def energy(self, u):
+        """Elastic strain energy (J), for energy-based checks."""
+        from dotfe.material import energy_density
+        return float(np.sum(energy_density(self.deformation_gradient(u), self.G, self.K) * self.dV))
+
+    def residual(self, u, field=0.0, pressure=0.0, with_tangent=True):
+        """Residual r(u) = f_int - B f_field - dP dV/du, and its tangent."""
+        f, K = self.internal(u, with_tangent)
+        r = f - field * self.field_load
+        if pressure != 0.0:
+            g, H = self.pressure_load(u, with_tangent)
+            r = r - pressure * g
+            if with_tangent:
+                K = K - pressure * H
+        return r, K

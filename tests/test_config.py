@@ -1,0 +1,67 @@
+"""API habits: unknown keys and options are refused with a 'did you mean', units are required."""
+import dataclasses
+
+import pytest
+import yaml
+
+from controller.cli import main
+from controller.config import ConfigError, DeviceConfig, load_config, section_to_mapping
+
+
+def _write(tmp_path, data):
+    p = tmp_path / "device.yaml"
+    p.write_text(yaml.safe_dump(data) if not isinstance(data, str) else data)
+    return p
+
+
+def test_shipped_default_equals_the_dataclass_defaults():
+    # one place for defaults: the shipped file may not drift from the cited dataclass defaults
+    assert load_config() == DeviceConfig()
+
+
+def test_round_trip_through_yaml_units(tmp_path):
+    cfg = DeviceConfig()
+    assert load_config(_write(tmp_path, section_to_mapping(cfg))) == cfg
+
+
+def test_mm_key_converts_to_si(tmp_path):
+    cfg = load_config(_write(tmp_path, {"dot": {"thickness_mm": 0.15}}))
+    assert cfg.dot.thickness == pytest.approx(0.15e-3)
+
+
+@pytest.mark.parametrize("section, key, hint", [
+    ("dot", "thicknes_mm", "did you mean 'thickness_mm'"),
+    ("dot", "thickness", "missing unit (did you mean 'thickness_mm'"),
+    ("dot", "thickness_kPa", "wrong unit"),
+    ("material", "youngs_modulus_Pa", "did you mean 'youngs_modulus_MPa'"),
+])
+def test_bad_keys_are_refused_with_a_hint(tmp_path, section, key, hint):
+    with pytest.raises(ConfigError, match=hint.replace("(", r"\(")):
+        load_config(_write(tmp_path, {section: {key: 0.2}}))
+
+
+def test_unknown_section_and_bad_values(tmp_path):
+    with pytest.raises(ConfigError, match="did you mean 'dot'"):
+        load_config(_write(tmp_path, {"dots": {}}))
+    with pytest.raises(ConfigError, match="thickness must be a positive"):
+        load_config(_write(tmp_path, {"dot": {"thickness_mm": -1}}))
+    with pytest.raises(ConfigError, match="not valid YAML at line"):
+        load_config(_write(tmp_path, "dot: [1, 2\n  x: }"))
+
+
+def test_cli_gives_one_line_errors(capsys, tmp_path):
+    with pytest.raises(SystemExit):
+        main(["dot", "--thickness-mm", "-0.2"])
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "must be positive" in err
+    with pytest.raises(SystemExit):
+        main(["dot", "--thicknes-mm", "0.2"])
+    assert "did you mean --thickness-mm" in capsys.readouterr().err
+    assert main(["dot", "--config", str(_write(tmp_path, {"dot": {"thickness": 1}}))]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "missing unit" in err
+
+
+def test_dataclasses_are_frozen():
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        DeviceConfig().dot.thickness = 1.0
