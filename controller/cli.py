@@ -96,11 +96,24 @@ def _run_dot(args):
     return 0 if result.converged else 1
 
 
+def _add_power(sub):
+    from coils.cli import register
+    p = register(sub)
+    p.add_argument("--config", metavar="FILE", help="device configuration (YAML); default: shipped")
+    p.set_defaults(run=_run_power)
+
+
+def _run_power(args):
+    from coils.cli import run_power
+    return run_power(args, load_config(args.config).coils)
+
+
 def build_parser():
     parser = _Parser(prog="braille-sim", description="Simulator of a refreshable braille display "
                      "made of bistable hard-magnetic elastomer shells.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _add_dot(sub)
+    _add_power(sub)
     return parser
 
 

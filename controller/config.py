@@ -13,6 +13,7 @@ from pathlib import Path
 
 import yaml
 
+from coils.config import CoilSystemConfig
 from dotfe.design import DotDesign, Material, MeshSpec
 from controller.units import SI_SCALE, from_si, to_si
 
@@ -29,6 +30,7 @@ class DeviceConfig:
     dot: DotDesign = dataclasses.field(default_factory=DotDesign)
     material: Material = dataclasses.field(default_factory=Material)
     mesh: MeshSpec = dataclasses.field(default_factory=MeshSpec)
+    coils: CoilSystemConfig = dataclasses.field(default_factory=CoilSystemConfig)
 
 
 def _unit_of(f):

@@ -29,10 +29,16 @@ SI_SCALE = {
 
 
 def to_si(value, unit):
-    """Convert a number given in ``unit`` to SI."""
-    return float(value) * SI_SCALE[unit]
+    """Convert a number given in ``unit`` to SI (0.28 mm gives exactly 0.28e-3)."""
+    scale = SI_SCALE[unit]
+    if scale < 1.0:  # divide by the exact integer 1/scale: no rounding surprise
+        return float(value) / round(1.0 / scale)
+    return float(value) * scale
 
 
 def from_si(value, unit):
     """Convert an SI number to ``unit``."""
-    return float(value) / SI_SCALE[unit]
+    scale = SI_SCALE[unit]
+    if scale < 1.0:
+        return float(value) * round(1.0 / scale)
+    return float(value) / scale

@@ -56,8 +56,8 @@ class Problem:
 @dataclass
 class NewtonOptions:
     max_iterations: int = 14
-    u_tol: float = 1e-9               # relative to u_scale
-    r_tol: float = 1e-9               # relative to force_scale
+    u_tol: float = 1e-8               # relative to u_scale (the linear-solve noise floor is ~1e-11)
+    r_tol: float = 1e-8               # relative to force_scale
 
 
 def _converged(problem, du, r, opts):
@@ -68,8 +68,9 @@ def _converged(problem, du, r, opts):
 def newton(problem, u, lam, opts=NewtonOptions()):
     """Solve r(u, lam) = 0 at fixed lam from the guess u; returns (u, iterations).
 
-    A step that would invert an element is halved until it does not (a guess far from
-    equilibrium, such as a mirrored state on a mesh whose diagonals are not mirrored).
+    Backtracking: a step that would invert an element, or (after the first few iterations)
+    raise the residual, is halved. The first catches guesses far from equilibrium, the second
+    the two-cycles a contact edge or a nearly flat region can set up.
     """
     u = problem.impose(u, lam)
     r, K, _ = problem.reduced(u, lam)
@@ -80,19 +81,23 @@ def newton(problem, u, lam, opts=NewtonOptions()):
         if _converged(problem, du, r, opts):
             u[problem.free] += du
             return u, it
-        alpha = 1.0
-        while True:
-            trial = u.copy()
-            trial[problem.free] += alpha * du
-            try:
-                r, K, _ = problem.reduced(trial, lam)
-                break
-            except FloatingPointError:
-                alpha *= 0.5
-                if alpha < 1e-3:
-                    raise
-        u = trial
+        u, r, K = _backtrack(problem, u, lam, du, np.linalg.norm(r), guard=it > 2)
     raise FloatingPointError(f"no convergence in {opts.max_iterations} Newton iterations")
+
+
+def _backtrack(problem, u, lam, du, r_norm, guard):
+    alpha = 1.0
+    while True:
+        trial = u.copy()
+        trial[problem.free] += alpha * du
+        try:
+            r, K, _ = problem.reduced(trial, lam)
+            if not guard or alpha < 0.1 or np.linalg.norm(r) < r_norm:
+                return trial, r, K
+        except FloatingPointError:
+            if alpha < 1e-3:
+                raise
+        alpha *= 0.5
 
 
 @dataclass

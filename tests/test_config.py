@@ -14,14 +14,27 @@ def _write(tmp_path, data):
     return p
 
 
+def _same(a, b):
+    """Equal configurations, floats to 1e-12 (0.28 mm -> 0.28 / 1000 is not the literal 0.28e-3)."""
+    for f in dataclasses.fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if dataclasses.is_dataclass(x):
+            _same(x, y)
+        elif isinstance(x, float):
+            assert x == pytest.approx(y, rel=1e-12), f.name
+        else:
+            assert x == y, f.name
+    return True
+
+
 def test_shipped_default_equals_the_dataclass_defaults():
     # one place for defaults: the shipped file may not drift from the cited dataclass defaults
-    assert load_config() == DeviceConfig()
+    assert _same(load_config(), DeviceConfig())
 
 
 def test_round_trip_through_yaml_units(tmp_path):
     cfg = DeviceConfig()
-    assert load_config(_write(tmp_path, section_to_mapping(cfg))) == cfg
+    assert _same(load_config(_write(tmp_path, section_to_mapping(cfg))), cfg)
 
 
 def test_mm_key_converts_to_si(tmp_path):

@@ -1,0 +1,144 @@
+"""A soft-magnetic core: axisymmetric magnetostatics by finite elements (scikit-fem).
+
+Unknown: the azimuthal vector potential A(r, z), B = curl(A e_phi), so B_r = -dA/dz and
+B_z = dA/dr + A/r. Weak form of curl(nu curl A) = J_phi, with the 2 pi r of the volume:
+int nu(|B|) B(A) . B(v) r dr dz = int J v r dr dz, A = 0 on the axis and on a far boundary
+(RADIUS_FACTOR coil lengths away: the dipole field there is ~1e-4 of the near field).
+Quadratic triangles on a tensor mesh whose lines follow the coil, core and dot-plane edges
+and grow geometrically outwards. The core's B-H curve saturates (arctangent law)
+    B = mu0 H + J_s (2/pi) atan(pi (mu_r - 1) mu0 H / (2 J_s)),
+initial permeability mu_r, saturation polarization J_s; Newton's method on the full
+tangent (nu + 2 dnu/d|B|^2 B (x) B). With mu_r = 1 the model is the air-core coil, which the
+tests compare with the exact loop sums."""
+import numpy as np
+from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri, solve
+from skfem import condense
+
+from coils.field import MU0
+from coils.geometry import coil_properties
+
+RADIUS_FACTOR = 8.0
+
+
+def _graded(breaks, fine, far, growth=1.25):
+    """Sorted coordinates: spacing ``fine`` between ``breaks``, growing to ``far``."""
+    pts = []
+    for lo, hi in zip(breaks, breaks[1:]):
+        n = max(2, int(np.ceil((hi - lo) / fine)))
+        pts.append(np.linspace(lo, hi, n + 1)[:-1])
+    pts.append([breaks[-1]])
+    x, step = breaks[-1], fine
+    while x < far:
+        step *= growth
+        x += step
+        pts.append([x])
+    return np.concatenate(pts)
+
+
+def core_mesh(config, fine=50e-6):
+    g, c = config.coil, config.core
+    far = RADIUS_FACTOR * max(g.length, g.outer_radius)
+    r_breaks = sorted({0.0, c.radius, g.inner_radius, g.outer_radius,
+                       g.outer_radius + 2.5e-3})
+    r = _graded(r_breaks, fine, far)
+    top = [0.0, g.gap_to_dot, g.gap_to_dot + 1e-3]
+    z_up = _graded(top, fine, far)
+    z_down = -_graded(sorted({0.0, c.length, g.length, g.length + 1e-3}), fine, far)[::-1]
+    return MeshTri.init_tensor(r, np.unique(np.concatenate([z_down, z_up])))
+
+
+def reluctivity(b, mu_r, j_s, iterations=40):
+    """(nu, dnu/d(B^2)) of the arctangent B-H law at flux densities ``b`` (T, array)."""
+    b = np.maximum(np.asarray(b, float), 1e-12)
+    a = np.pi * (mu_r - 1) * MU0 / (2 * j_s)
+    h = b / (MU0 * mu_r)                   # linear start: below the curve, Newton is monotone
+    for _ in range(iterations):
+        f = MU0 * h + j_s * 2 / np.pi * np.arctan(a * h) - b
+        slope = MU0 + j_s * 2 / np.pi * a / (1 + (a * h) ** 2)
+        h = h - f / slope
+    slope = MU0 + j_s * 2 / np.pi * a / (1 + (a * h) ** 2)   # dB/dH
+    nu = h / b
+    return nu, (1 / slope - nu) / (2 * b * b)
+
+
+def _flux_density(grad, value, r):
+    return -grad[1], grad[0] + value / r
+
+
+@BilinearForm
+def _tangent(u, v, w):
+    r = w.x[0]
+    bu_r, bu_z = _flux_density(u.grad, u, r)
+    bv_r, bv_z = _flux_density(v.grad, v, r)
+    b_r, b_z = _flux_density(w.prev.grad, w.prev, r)
+    return (w.nu * (bu_r * bv_r + bu_z * bv_z)
+            + 2 * w.dnu * (b_r * bu_r + b_z * bu_z) * (b_r * bv_r + b_z * bv_z)) * r
+
+
+@LinearForm
+def _residual(v, w):
+    r = w.x[0]
+    b_r, b_z = _flux_density(w.prev.grad, w.prev, r)
+    bv_r, bv_z = _flux_density(v.grad, v, r)
+    return (w.J * v - w.nu * (b_r * bv_r + b_z * bv_z)) * r
+
+
+class CoreSolution:
+    """A solved field: ``field(rho, z, current)`` (T) scaled from the solved current (exact
+    for a linear core, the chord value for a saturating one) and the chord inductance."""
+
+    def __init__(self, basis, a, current, inductance):
+        self.basis, self.a, self.current, self.inductance = basis, a, current, inductance
+
+    def _potential(self, rho, z):
+        """A at points; zero beyond the far boundary (where the model puts it)."""
+        rho, z = np.ravel(rho), np.ravel(z)
+        p = self.basis.mesh.p
+        inside = ((rho < p[0].max()) & (z > p[1].min()) & (z < p[1].max()))
+        out = np.zeros(rho.size)
+        if inside.any():
+            out[inside] = self.basis.probes(np.vstack([rho[inside], z[inside]])) @ self.a
+        return out
+
+    def field_per_ampere(self, rho, z, current=1.0, h=2e-6):
+        """(B_rho, B_z) by central differences of A (h = 2 um) at points off the axis."""
+        rho, z = np.broadcast_arrays(np.asarray(rho, float), np.asarray(z, float))
+        r = np.maximum(rho, h)
+        d_az = (self._potential(r, z + h) - self._potential(r, z - h)) / (2 * h)
+        d_ra = ((r + h) * self._potential(r + h, z)
+                - (r - h) * self._potential(r - h, z)) / (2 * h)
+        scale = current / self.current
+        return (-d_az * scale).reshape(rho.shape), (d_ra / r * scale).reshape(rho.shape)
+
+
+def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
+    """Solve the coil with its core at ``current`` A; a ``CoreSolution``."""
+    g, c = config.coil, config.core
+    mesh = core_mesh(config)
+    basis = Basis(mesh, ElementTriP2())
+    mid = mesh.p[:, mesh.t].mean(axis=1)
+    in_coil = ((mid[0] > g.inner_radius) & (mid[0] < g.outer_radius)
+               & (mid[1] > -g.length) & (mid[1] < 0))
+    in_core = (mid[0] < c.radius) & (mid[1] > -c.length) & (mid[1] < 0) & c.enabled
+    n = coil_properties(g).turns
+    j_cells = np.where(in_coil, n * current / ((g.outer_radius - g.inner_radius) * g.length), 0)
+    j = np.repeat(j_cells[:, None], basis.X.shape[1], axis=1)  # per quadrature point
+    a = np.zeros(basis.N)
+    fixed = basis.get_dofs().all()
+    for _ in range(max_newton):
+        prev = basis.interpolate(a)
+        b_r, b_z = _flux_density(prev.grad, np.asarray(prev), basis.global_coordinates().value[0])
+        nu_core, dnu_core = reluctivity(np.hypot(b_r, b_z), c.relative_permeability,
+                                        c.saturation_polarization)
+        mask = in_core[:, None]
+        nu = np.where(mask, nu_core, 1 / MU0)
+        dnu = np.where(mask, dnu_core, 0.0)
+        k = _tangent.assemble(basis, prev=prev, nu=nu, dnu=dnu)
+        res = _residual.assemble(basis, prev=prev, nu=nu, J=j)
+        da = solve(*condense(k, res, D=fixed))
+        a += da
+        if np.linalg.norm(da) <= tol * max(np.linalg.norm(a), 1e-30):
+            break
+    linkage = (LinearForm(lambda v, w: w.J * v * w.x[0]).assemble(basis, J=j) @ a)
+    inductance = 2 * np.pi * linkage / current ** 2
+    return CoreSolution(basis, a, current, inductance)

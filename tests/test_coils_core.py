@@ -1,0 +1,58 @@
+"""The soft-magnetic core FE model (scikit-fem): with mu_r = 1 it must be the air-core coil."""
+import dataclasses
+
+import numpy as np
+import pytest
+
+from coils.config import CoilSystemConfig, CoreConfig
+from coils.core_fe import reluctivity, solve_core
+from coils.field import MU0, AirCoreCoil
+from coils.geometry import coil_properties
+from coils.inductance import air_core_inductance
+
+CONFIG = CoilSystemConfig()
+
+
+def with_core(**core):
+    return dataclasses.replace(CONFIG, core=CoreConfig(enabled=True, **core))
+
+
+def test_bh_law_limits():
+    """Small B: nu = 1/(mu0 mu_r) to 1e-6; deep saturation: B - J_s ~ mu0 H (nu -> 1/mu0)."""
+    nu, _ = reluctivity(np.array([1e-6]), 1000.0, 2.15)
+    assert nu[0] == pytest.approx(1 / (MU0 * 1000), rel=1e-6)
+    nu, _ = reluctivity(np.array([50.0]), 1000.0, 2.15)
+    assert nu[0] == pytest.approx((50 - 2.15) / (50 * MU0), rel=1e-3)
+
+
+def test_unit_permeability_core_is_the_air_core_coil():
+    """mu_r = 1: FE field at the dot plane within 0.5 % of the exact loop sum where the field
+    is large (axis, inside the footprint), 2 % at the 2.5 mm neighbour (a field 150 times
+    smaller), and the inductance within 0.5 % of the exact value (measured 0.03 %)."""
+    solution = solve_core(with_core(relative_permeability=1.0))
+    g = CONFIG.coil
+    coil = AirCoreCoil.from_geometry(g, coil_properties(g).turns)
+    rho = np.array([0.0, 0.5e-3, 2.5e-3])
+    z = np.full(3, g.gap_to_dot)
+    _, fe = solution.field_per_ampere(rho, z)
+    _, exact = coil.field(rho, z)
+    assert np.allclose(fe[:2], exact[:2], rtol=5e-3)
+    assert fe[2] == pytest.approx(exact[2], rel=0.02)
+    l_exact = air_core_inductance(g.inner_radius, g.outer_radius, g.length,
+                                  coil_properties(g).turns)
+    assert solution.inductance == pytest.approx(l_exact, rel=5e-3)
+
+
+@pytest.mark.slow
+def test_iron_core_raises_field_and_saturates():
+    """An iron core multiplies the field per ampere at the dot (here about 5x); at a
+    current that saturates the core the field per ampere drops."""
+    g = CONFIG.coil
+    _, air = AirCoreCoil.from_geometry(g, coil_properties(g).turns).field(
+        np.array([0.0]), np.array([g.gap_to_dot]))
+    low = solve_core(with_core(), current=1.0)
+    high = solve_core(with_core(), current=30.0)
+    _, b_low = low.field_per_ampere(np.array([0.0]), np.array([g.gap_to_dot]))
+    _, b_high = high.field_per_ampere(np.array([0.0]), np.array([g.gap_to_dot]))
+    assert b_low[0] > 2 * air[0]
+    assert b_high[0] < b_low[0]

@@ -1,0 +1,20 @@
+"""Each example is imported and run, and one number it computes is checked (as scikit-fem does)."""
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, EXAMPLES / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_coil_field_map():
+    # own-dot effective field per ampere of the default coil (mT/A): a regression value; the
+    # field itself is validated against the closed-form thick solenoid in test_coils_field
+    assert _load("coil_field_map").main() == pytest.approx(24.70, rel=0.01)
