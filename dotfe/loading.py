@@ -1,8 +1,8 @@
 """Steps 2 and 4 of the paper: snapping a dot by a uniform field or by pressure alone.
 
 ``critical_load`` follows the equilibrium path of a load (field or pressure) by pseudo-arclength
-from a stable state until the pole has crossed the clamp plane, i.e. until the dot has snapped.
-The critical load is the largest load on that path: the global limit point. Smaller local folds
+from a stable state past the first global limit point of the load, the snap, until the load has
+fallen 1 % below it on the unstable branch. That limit point is the critical load. Smaller local folds
 (the most compressed face near the pole can fold the path a little before the snap) are passed by
 the arclength method and told apart from the global snap by where their critical mode sits (see
 ``stability.mode_localization``); all folds found are returned with their kind.
@@ -79,25 +79,72 @@ def critical_load(fab, u_start, load="field", pressure=0.0, opts=None):
     problem.lam_scale = scale
     tracer = Tracer(problem, opts or TraceOptions(ds=0.1, ds_max=0.4))
     folds = []
+    watch = _SurfaceWatch(problem, scale)
 
     def snapped(point, history):
         if point.lam < -0.5 * scale:
             raise ContinuationFailure("the path turned back to negative load before snapping")
         if len(history) >= 3 and history[-2].tangent_lam > 0 >= point.tangent_lam:
             folds.append(_classify(fab, problem, history))
-        if np.sign(fab.pole_deflection(point.u)) != np.sign(start):
-            return True
-        # past the snap the unstable branch only unloads; surface folds there are irrelevant
         glob = [f.load for f in folds if f.kind == "global"]
-        return bool(glob) and point.lam < (1.0 - SNAP_UNLOAD) * glob[0]
+        watch.check(point, bool(glob))
+        # past the snap the unstable branch only unloads; surface folds there are irrelevant
+        if glob and point.lam < (1.0 - SNAP_UNLOAD) * glob[0]:
+            return True
+        # the pole may cross the clamp plane before the snap (large D/t): only a pole that has
+        # gone most of the way to the mirror state without a global fold ends the search
+        if fab.pole_deflection(point.u) * np.sign(start) < -0.9 * abs(start):
+            raise ContinuationFailure("the dot went over to the other state without a snap "
+                                      "(no limit point of the load: not bistable under this load)")
+        return False
 
     path = tracer.trace(u_start, 0.0, snapped, direction=1.0)
     glob = [f for f in folds if f.kind == "global"]
     if not glob:
         raise ContinuationFailure("the dot snapped without a limit point of the load")
+    if watch.since is not None and watch.since < glob[0].load * (1 - watch.RECOVERY):
+        raise SurfaceInstability(f"the snap at {glob[0].load:.6g} was reached on a branch "
+                                 f"made unstable by a surface mode at {watch.since:.6g}")
     loads = np.array([p.lam for p in path])
     pole = np.array([fab.pole_deflection(p.u) for p in path])
     return SnapResult(glob[0].load, loads, pole, folds)
+
+
+class SurfaceInstability(ContinuationFailure):
+    """A mode confined to a few elements at a face went unstable before the snap: creasing of
+    the most compressed face, an instability the model does not resolve (its wavelength is set
+    by the mesh). The state past it is not the device's, so no number is returned."""
+
+
+class _SurfaceWatch:
+    """Watches the critical mode along a path for local instabilities before the global snap.
+
+    Small local folds are passed (the path turns back and then on up again, restabilizing); a
+    local instability that the path does not recover from within 2 % of the load, or a global
+    fold reached while locally unstable, is a ``SurfaceInstability``.
+    """
+    RECOVERY = 0.02
+
+    def __init__(self, problem, scale):
+        self.problem, self.scale = problem, scale
+        self.since = None      # load at which a local mode went unstable, until passed
+        self.since_peak = 0.0
+        self.peak = 0.0
+
+    def check(self, point, past_global):
+        if past_global:
+            return
+        ev, pr = critical_mode(self.problem, point.u, point.lam)
+        if ev < 0 and pr < LOCAL_MODE_PARTICIPATION and self.since is None:
+            self.since, self.since_peak = point.lam, max(self.peak, point.lam)
+        if self.since is not None and point.lam > (1 + 0.5 * self.RECOVERY) * self.since_peak:
+            self.since = None      # the path climbed on past the local fold: passed
+        self.peak = max(self.peak, point.lam)
+        if self.since is not None and point.lam < (1 - self.RECOVERY) * self.peak:
+            raise SurfaceInstability(
+                f"surface instability of the most compressed face at load {self.since:.6g} "
+                f"(critical mode confined to the face): outside what the model resolves; "
+                f"no critical load is returned")
 
 
 def _classify(fab, problem, history):
