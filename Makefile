@@ -5,7 +5,7 @@ VENV   ?= .venv
 PYTHON ?= python3
 PY      = $(VENV)/bin/python
 
-.PHONY: run test test-slow bench sysdeps
+.PHONY: run test test-fast bench sysdeps
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -21,11 +21,13 @@ sysdeps:
 run: $(VENV)/.installed sysdeps
 	$(VENV)/bin/braille-sim dot
 
+# the whole suite, slow validation included (a few minutes on 2 cores): what CI runs
 test: $(VENV)/.installed sysdeps
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -m "slow or not slow"
 
-test-slow: $(VENV)/.installed sysdeps
-	$(PY) -m pytest -q -m slow
+# the fast tests only, for the edit-test loop
+test-fast: $(VENV)/.installed sysdeps
+	$(PY) -m pytest -q
 
 bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_dot.py

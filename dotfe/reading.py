@@ -11,12 +11,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dotfe.continuation import ContinuationFailure, Problem, newton
+from dotfe.continuation import ContinuationFailure, NewtonOptions, Problem, newton
 from dotfe.loading import _tangent
 
 INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
 MAX_ACTIVE_SET_ITERATIONS = 12
 MIN_POINTS_BEFORE_PATH_END = 10
+# contact steps get the default Newton budget: a tighter one ends paths early at t = 0.1 mm
+INDENTATION_NEWTON = NewtonOptions(max_iterations=14)
 
 
 @dataclass
@@ -62,7 +64,7 @@ class _Indenter:
         f_tol = 1e-4 * self.base.force_scale
         seen = []
         for _ in range(MAX_ACTIVE_SET_ITERATIONS):
-            u, _ = newton(self.problem(active, z_indenter), u, 0.0)
+            u, _ = newton(self.problem(active, z_indenter), u, 0.0, INDENTATION_NEWTON)
             r, _, _ = self.tangent(u, 0.0)
             reaction = r[self.plate.z_dofs[active]]        # contact force on the shell (< 0: push)
             r_cur, z_cur = self.current(u, self.top)
@@ -112,7 +114,7 @@ def blocking_force(fab, u_start, pressure=0.0, max_points=600):
         forces.append(force)
         if _past_peak(forces) or fab.pole_deflection(u) < 0:
             break
-        step = min(step * 1.3, 0.08 * t)
+        step = min(step * 1.5, 0.15 * t)
     else:
         raise ContinuationFailure(f"no force peak within {max_points} indentation steps")
     end = "peak" if _past_peak(forces) else "path end"

@@ -18,3 +18,12 @@ def test_coil_field_map():
     # own-dot effective field per ampere of the default coil (mT/A): a regression value; the
     # field itself is validated against the closed-form thick solenoid in test_coils_field
     assert _load("coil_field_map").main() == pytest.approx(24.70, rel=0.01)
+
+
+@pytest.mark.slow
+def test_scaling_exponents_quick():
+    # three smooth scaled-up designs (D/t 11.6 to 49): the critical-field exponent, fitted from
+    # our FE, must carry the paper's sign and order, -1 (Fig. 2c); measured -1.11 on eight
+    # designs (closing note of issue 2). The band is wide because three points fit it.
+    exponents = _load("scaling_exponents").main(quick=True)
+    assert -1.5 < exponents["critical_field"] < -0.7

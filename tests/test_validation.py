@@ -158,3 +158,18 @@ def test_field_work_equals_stored_energy_along_the_writing_path(default_dot):
     work = sum(0.5 * (a.lam + b.lam) * f @ (b.u - a.u) for a, b in zip(path, path[1:]))
     stored = fab.model.energy(path[-1].u) - fab.model.energy(path[0].u)
     assert stored == pytest.approx(work, rel=0.02)
+
+
+def test_dimensionless_results_are_scale_free():
+    """Similarity: at fixed D/t and lambda, h/t and B_c do not depend on the size of the dot
+    (elastic and magnetic energies both scale as L^3; the meshes are similar). Exact up to
+    solver tolerance, so 1e-6; a unit slip or an absolute tolerance would break it."""
+    results = []
+    for scale in (1.0, 10.0):
+        d = DotDesign(thickness=0.2e-3 * scale, prestretch=0.15, diameter=1.45e-3 * scale)
+        from dotfe.fabrication import fabricate
+        fab = fabricate(d, Material(), MeshSpec(2, 2.0))
+        bc = critical_load(fab, fab.u_on, "field").critical_load
+        results.append((fab.heights()[0] / d.thickness, bc))
+    assert results[1][0] == pytest.approx(results[0][0], rel=1e-6)
+    assert results[1][1] == pytest.approx(results[0][1], rel=1e-6)
