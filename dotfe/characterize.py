@@ -38,7 +38,6 @@ class Characterization:
     critical_field_mT: float = None      # ON -> OFF (field down) at dP = 0
     critical_field_off_to_on_mT: float = None  # OFF -> ON (field up) at dP = 0
     blocking_force_mN: float = None      # at dP = 0
-    blocking_force_end: str = None       # "peak" or "path end" (see reading.IndentationResult)
     # pressure sweeps: B_c(ON -> OFF) over dP in (-P_cr, P_cr), F over dP in [0, P_cr)
     field_sweep_pressure_kPa: list = field(default_factory=list)
     field_sweep_critical_field_mT: list = field(default_factory=list)
@@ -151,7 +150,7 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     ind = run("blocking_force", blocking_force, fab, fab.u_on)
     if ind is not None:
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
-        res.blocking_force_end = ind.end
+        res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
         res.indentation_travel_mm = _mm(ind.travel)
         res.indentation_force_mN = [round(f * 1e3, 4) for f in ind.force]
 

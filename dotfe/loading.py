@@ -33,6 +33,7 @@ class SnapResult:
     loads: np.ndarray                     # the traced path: load magnitude ...
     pole: np.ndarray                      # ... and mid-surface pole deflection (m)
     folds: list = field(default_factory=list)
+    path: list = field(default_factory=list, repr=False)   # the PathPoints traced
 
 
 def _tangent(model, field_sign=0.0, pressure_sign=0.0, pressure=0.0, field=0.0):
@@ -77,12 +78,22 @@ def critical_load(fab, u_start, load="field", pressure=0.0, opts=None):
         raise ValueError(f"unknown load {load!r}: expected 'field' or 'pressure'")
     problem = fab.clamped_problem(tangent)
     problem.lam_scale = scale
+    return trace_snap(fab, problem, u_start, 0.0, opts)
+
+
+def trace_snap(fab, problem, u_start, lam_start, opts=None):
+    """Follow ``problem`` from a stable (u_start, lam_start) past its first global limit point.
+
+    The common engine of the critical field, the critical pressure and the blocking force.
+    """
+    start = fab.pole_deflection(u_start)
+    scale = problem.lam_scale
     tracer = Tracer(problem, opts or TraceOptions(ds=0.1, ds_max=0.4))
     folds = []
     watch = _SurfaceWatch(problem, scale)
 
     def snapped(point, history):
-        if point.lam < -0.5 * scale:
+        if point.lam < lam_start - 0.5 * scale:
             raise ContinuationFailure("the path turned back to negative load before snapping")
         if len(history) >= 3 and history[-2].tangent_lam > 0 >= point.tangent_lam:
             folds.append(_classify(fab, problem, history))
@@ -98,7 +109,7 @@ def critical_load(fab, u_start, load="field", pressure=0.0, opts=None):
                                       "(no limit point of the load: not bistable under this load)")
         return False
 
-    path = tracer.trace(u_start, 0.0, snapped, direction=1.0)
+    path = tracer.trace(u_start, lam_start, snapped, direction=1.0)
     glob = [f for f in folds if f.kind == "global"]
     if not glob:
         raise ContinuationFailure("the dot snapped without a limit point of the load")
@@ -107,7 +118,7 @@ def critical_load(fab, u_start, load="field", pressure=0.0, opts=None):
                                  f"made unstable by a surface mode at {watch.since:.6g}")
     loads = np.array([p.lam for p in path])
     pole = np.array([fab.pole_deflection(p.u) for p in path])
-    return SnapResult(glob[0].load, loads, pole, folds)
+    return SnapResult(glob[0].load, loads, pole, folds, path)
 
 
 class SurfaceInstability(ContinuationFailure):

@@ -135,10 +135,17 @@ def test_pressure_load_is_the_gradient_of_the_enclosed_volume(default_dot):
 
 
 def test_indentation_forces_balance(default_dot):
-    """Equilibrium of the whole shell in z: contact force = clamp reaction (no pressure), and the
-    blocking force is a peak: the force falls after it (the shell snaps through)."""
-    res = blocking_force(default_dot, default_dot.u_on)
-    assert res.snapped and res.blocking_force == pytest.approx(res.force.max(), rel=0.02)
+    """Equilibrium of the whole shell in z (no pressure): along the indentation path the
+    indenter force equals the clamp's vertical reaction (to the Newton tolerance, 1e-6 here),
+    and the blocking force is a limit point: the force falls after it."""
+    fab = default_dot
+    res = blocking_force(fab, fab.u_on)
+    edge_z = fab.plate.z_dofs[fab.plate.edge_face()]
+    for point in res.path[1::4]:
+        r, _ = fab.model.residual(point.u[:fab.model.ndofs])
+        assert r[edge_z].sum() == pytest.approx(point.lam, rel=1e-6)   # the clamp pushes up
+    assert res.force[-1] < res.blocking_force == pytest.approx(res.force.max(), rel=1e-3)
+    assert [f.kind for f in res.folds][:1] == ["global"]
     assert 0.02 < res.blocking_force < 0.2   # N, same order as the paper's Fig. 3c at t = 0.2 mm
 
 
