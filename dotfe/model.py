@@ -55,6 +55,45 @@ def volume_hessian(du, v, w):
                         + r * (a[1] * b[2] + a[2] * b[1]))
 
 
+class BottomFace:
+    """The pressure terms of ``volume_gradient`` and ``volume_hessian``, vectorized.
+
+    Same integrands, evaluated with the facet basis tabulated once: the skfem forms above call
+    the integrand once per pair of local basis functions, which made the pressure load cost six
+    times an elastic assembly. ``tests`` check the two agree.
+    """
+
+    def __init__(self, facet_basis):
+        fb = facet_basis
+        tangent = np.array([-fb.normals[1], fb.normals[0]])
+        phis = [phi for (phi,) in fb.basis]
+        self.Phi = np.array([[p.value[0] for p in phis], [p.value[1] for p in phis],
+                             [tangent[0] * p.grad[0, 0] + tangent[1] * p.grad[0, 1] for p in phis]])
+        self.X = fb.global_coordinates().value
+        self.dr0 = tangent[0]
+        self.w = 2 * np.pi * fb.dx
+        self.dofs = fb.element_dofs
+        nb = len(phis)
+        self._rows = np.repeat(self.dofs[:, None, :], nb, axis=1).ravel()
+        self._cols = np.repeat(self.dofs[None, :, :], nb, axis=0).ravel()
+
+    def load(self, u, with_tangent=True):
+        n = len(u)
+        ue = u[self.dofs]
+        ur, uz, dur = (np.einsum("ieq,ie->eq", self.Phi[c], ue) for c in range(3))
+        r, z, dr = self.X[0] + ur, self.X[1] + uz, self.dr0 + dur
+        coef = np.array([z * dr, r * dr, r * z]) * self.w
+        g = np.bincount(self.dofs.ravel(), np.einsum("cieq,ceq->ie", self.Phi, coef).ravel(),
+                        minlength=n)
+        if not with_tangent:
+            return g, None
+        zero = np.zeros_like(r)
+        M = np.array([[zero, dr, z], [dr, zero, r], [z, r, zero]]) * self.w
+        He = np.einsum("aieq,abeq,bjeq->ije", self.Phi, M, self.Phi)
+        H = sp.coo_matrix((He.ravel(), (self._rows, self._cols)), shape=(n, n)).tocsr()
+        return g, H
+
+
 class DotModel:
     """Assembles residual and tangent on one ``PlateMesh`` for a given material."""
 
@@ -71,6 +110,7 @@ class DotModel:
         self.G = material.shear_modulus
         self.K = material.bulk_modulus
         self.field_load = self._field_load()
+        self.bottom = BottomFace(plate.bottom)
 
     @property
     def ndofs(self):
@@ -104,6 +144,10 @@ class DotModel:
 
     def pressure_load(self, u, with_tangent=True):
         """dV/du and d2V/du2 on the bottom face."""
+        return self.bottom.load(u, with_tangent)
+
+    def pressure_load_by_forms(self, u, with_tangent=True):
+        """The same by the skfem forms (the readable definition; slower)."""
         bottom = self.plate.bottom
         w = {"u": bottom.interpolate(u)}
         g = volume_gradient.assemble(bottom, **w)

@@ -132,6 +132,10 @@ def test_pressure_load_is_the_gradient_of_the_enclosed_volume(default_dot):
     r_edge = default_dot.design.clamp_radius
     g0, _ = model.pressure_load(u)
     assert g0 @ lift == pytest.approx(np.pi * r_edge ** 2, rel=1e-9)
+    # the vectorized face operator computes exactly what the skfem forms define
+    gf, Hf = model.pressure_load_by_forms(u)
+    assert np.allclose(g, gf, rtol=1e-12, atol=1e-12 * np.abs(gf).max())
+    assert abs(H - Hf).max() <= 1e-12 * abs(Hf).max()
 
 
 def test_indentation_forces_balance(default_dot):
