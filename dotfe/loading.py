@@ -81,11 +81,14 @@ def critical_load(fab, u_start, load="field", pressure=0.0, opts=None):
     return trace_snap(fab, problem, u_start, 0.0, opts)
 
 
-def trace_snap(fab, problem, u_start, lam_start, opts=None):
+def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_flat=False):
     """Follow ``problem`` from a stable (u_start, lam_start) past its first global limit point.
 
-    The common engine of the critical field, the critical pressure and the blocking force.
+    The common engine of the critical field, the critical pressure and the blocking force. The
+    path ends once the load has fallen ``unload`` (default ``SNAP_UNLOAD``) below a global fold;
+    with ``ends_flat`` it also ends, fold or not, when the pole reaches the clamp plane.
     """
+    unload = SNAP_UNLOAD if unload is None else unload
     start = fab.pole_deflection(u_start)
     scale = problem.lam_scale
     tracer = Tracer(problem, opts or TraceOptions(ds=0.1, ds_max=0.4))
@@ -100,7 +103,9 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None):
         glob = [f.load for f in folds if f.kind == "global"]
         watch.check(point, bool(glob))
         # past the snap the unstable branch only unloads; surface folds there are irrelevant
-        if glob and point.lam < (1.0 - SNAP_UNLOAD) * glob[0]:
+        if glob and point.lam < (1.0 - unload) * max(p.lam for p in history):
+            return True
+        if ends_flat and fab.pole_deflection(point.u) * np.sign(start) <= 0:
             return True
         # the pole may cross the clamp plane before the snap (large D/t): only a pole that has
         # gone most of the way to the mirror state without a global fold ends the search
@@ -111,14 +116,15 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None):
 
     path = tracer.trace(u_start, lam_start, snapped, direction=1.0)
     glob = [f for f in folds if f.kind == "global"]
-    if not glob:
+    if not glob and not ends_flat:
         raise ContinuationFailure("the dot snapped without a limit point of the load")
-    if watch.since is not None and watch.since < glob[0].load * (1 - watch.RECOVERY):
-        raise SurfaceInstability(f"the snap at {glob[0].load:.6g} was reached on a branch "
-                                 f"made unstable by a surface mode at {watch.since:.6g}")
     loads = np.array([p.lam for p in path])
+    critical = glob[0].load if glob else float(loads.max())
+    if watch.since is not None and watch.since < critical * (1 - watch.RECOVERY):
+        raise SurfaceInstability(f"the snap at {critical:.6g} was reached on a branch "
+                                 f"made unstable by a surface mode at {watch.since:.6g}")
     pole = np.array([fab.pole_deflection(p.u) for p in path])
-    return SnapResult(glob[0].load, loads, pole, folds, path)
+    return SnapResult(critical, loads, pole, folds, path)
 
 
 class SurfaceInstability(ContinuationFailure):

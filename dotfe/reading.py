@@ -7,8 +7,10 @@ indenter's face (current r < 0.4 D); frictionless, so it acts on u_z only:
     Pi = Pi_shell(u) + k/2 sum_i <z_i - z_I>_+^2 + F z_I
 
 Tracing F by pseudo-arclength (``loading.trace_snap``), like the field and the pressure, passes
-limit points of the force and of the travel alike. The blocking force is the first global limit
-point of F: what a finger, which presses with a force, can put on the dot before it snaps. The
+limit points of the force and of the travel alike. The blocking force is the largest F on the
+path before the dot snaps (the force falls 10 % past a fold) or is pressed flat (the pole
+reaches the clamp plane): the paper's "maximum of f, beyond which the shell undergoes
+snap-through" (section 5.1). The
 penalty k = 1e4 E t keeps the penetration near 1e-4 t; ten times softer moves the blocking
 force by 0.005 % at t = 0.2 mm and 0.3 % at t = 0.1 mm.
 """
@@ -21,6 +23,11 @@ from dotfe.continuation import Problem, newton
 from dotfe.loading import trace_snap, _tangent
 
 INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
+# A fold of the force after which it falls less than this and climbs again is the ring-contact
+# transition inside the contact (the flattened cap buckles into a dimple), not the snap: the
+# dot is still ON. The blocking force is the largest force before a fall of 10 %, or before
+# the pole is pressed down to the clamp plane (the dot is then flat: erased).
+SNAP_FORCE_DROP = 0.10
 PENALTY = 1e4                   # contact stiffness per node, in units of E t
 
 
@@ -83,6 +90,7 @@ def blocking_force(fab, u_start, pressure=0.0):
     touch = 1e-4 * E * t ** 2
     U0 = np.append(u_start, np.max(z_top) - touch / ind.k)
     U0, _ = newton(problem, U0, touch)
-    snap = trace_snap(fab, problem, U0, touch)
+    snap = trace_snap(fab, problem, U0, touch, unload=SNAP_FORCE_DROP, ends_flat=True)
     z = np.array([p.u[ind.n] for p in snap.path])
-    return IndentationResult(snap.critical_load, z[0] - z, snap.loads, snap.folds, snap.path)
+    blocking = max(float(snap.loads.max()), max((f.load for f in snap.folds), default=0.0))
+    return IndentationResult(blocking, z[0] - z, snap.loads, snap.folds, snap.path)
