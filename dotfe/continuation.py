@@ -202,10 +202,15 @@ class Tracer:
         raise ContinuationFailure(f"no end of path after {self.opts.max_steps} steps (lam = {lam:.6g})")
 
 
-def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, opts=NewtonOptions()):
-    """Natural-parameter stepping lam_from -> lam_to with secant predictor and cut-backs."""
+def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, opts=NewtonOptions(),
+                   first=None):
+    """Natural-parameter stepping lam_from -> lam_to with secant predictor and cut-backs.
+
+    ``first`` (a fraction of the span) caps the first step: a path that bifurcates early must be
+    entered in small steps, or Newton lands on another branch.
+    """
     span = lam_to - lam_from
-    h = 1.0 / steps
+    h = 1.0 / steps if first is None else min(1.0 / steps, first)
     s, u_prev, s_prev = 0.0, None, None
     u = problem.impose(u, lam_from)
     while s < 1.0 - 1e-12:

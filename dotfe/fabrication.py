@@ -14,6 +14,7 @@ import numpy as np
 from dotfe.continuation import ContinuationFailure, Problem, newton, step_parameter
 from dotfe.mesh import build_plate_mesh
 from dotfe.model import DotModel
+from dotfe.stability import critical_mode
 
 
 @dataclass
@@ -109,7 +110,11 @@ def fabricate(design, material, mesh_spec, steps=16):
     w0 = mesh_spec.imperfection_ratio * design.thickness
     imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
     problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
-    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps)
+    # enter the buckling in small steps: half the thin-plate critical strain of a clamped plate,
+    # 14.68 D_flex / (a^2 N) = 14.68 t^2 / (12 (1 + nu) a^2), nu = 1/2 (Timoshenko and Gere)
+    onset = 14.68 * design.thickness ** 2 / (18.0 * design.plate_radius ** 2)
+    first = 0.5 * onset / design.edge_compression_strain
+    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, first=first)
     # carry the current positions to the flat reference: u_flat = x - X_flat at every dof location
     flat = DotModel(build_plate_mesh(design, mesh_spec), material)
     plate = flat.plate
@@ -120,8 +125,19 @@ def fabricate(design, material, mesh_spec, steps=16):
     fab = Fabricated(design, material, mesh_spec, flat, u_flat)
     if fab.pole_deflection(u_flat) < 0:
         fab.u_on, _ = newton(held, mirror_state(plate, u_flat), 0.0)
-    if fab.pole_deflection(fab.u_on) < 0.5 * w0 + 0.05 * design.thickness:
+    ev, participation = critical_mode(held, fab.u_on, 0.0)
+    if ev <= 0:
         raise ContinuationFailure(
-            f"the plate did not buckle: pole rise {fab.pole_deflection(fab.u_on) * 1e3:.4f} mm "
+            f"the fabricated shell is unstable (tangent eigenvalue {ev:.3g}, mode participation "
+            f"{participation:.2f}): not a usable bump")
+    pole = fab.pole_deflection(fab.u_on)
+    peak = float(np.max(np.abs(fab.u_on[plate.z_dofs])))
+    if pole < 0.5 * w0 + 0.05 * design.thickness:
+        if peak > 0.5 * design.thickness:   # buckled, but not into one bump
+            raise ContinuationFailure(
+                f"the plate buckled into a higher mode, not one bump (pole rise "
+                f"{pole * 1e3:.4f} mm, largest rise {peak * 1e3:.4f} mm)")
+        raise ContinuationFailure(
+            f"the plate did not buckle: pole rise {pole * 1e3:.4f} mm "
             f"at prestretch {design.prestretch:g}")
     return fab
