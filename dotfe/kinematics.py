@@ -18,7 +18,7 @@ IDENTITY = np.array([1.0, 0.0, 0.0, 1.0, 1.0])
 
 def radius(basis):
     """Reference radius R at the quadrature points, shape (nelems, nqp)."""
-    return basis.global_coordinates().value[0]
+    return np.asarray(basis.global_coordinates())[0]
 
 
 def volume_weight(basis):
@@ -38,7 +38,7 @@ def gradient_operator(basis):
         B[1, i] = phi.grad[0, 1]
         B[2, i] = phi.grad[1, 0]
         B[3, i] = phi.grad[1, 1]
-        B[4, i] = phi.value[0] / R   # hoop stretch: quadrature points never sit on the axis
+        B[4, i] = np.asarray(phi)[0] / R   # hoop stretch: quadrature points never sit on the axis
     return B
 
 

@@ -67,9 +67,9 @@ class BottomFace:
         fb = facet_basis
         tangent = np.array([-fb.normals[1], fb.normals[0]])
         phis = [phi for (phi,) in fb.basis]
-        self.Phi = np.array([[p.value[0] for p in phis], [p.value[1] for p in phis],
+        self.Phi = np.array([[np.asarray(p)[0] for p in phis], [np.asarray(p)[1] for p in phis],
                              [tangent[0] * p.grad[0, 0] + tangent[1] * p.grad[0, 1] for p in phis]])
-        self.X = fb.global_coordinates().value
+        self.X = np.asarray(fb.global_coordinates())
         self.dr0 = tangent[0]
         self.w = 2 * np.pi * fb.dx
         self.dofs = fb.element_dofs

@@ -2,17 +2,17 @@
 
 The indenter is a rigid body: its height z_I is one more unknown and the force pressing it down
 is the load. Contact with the top face is a penalty, node by node, for the nodes under the
-indenter's face (current r < 0.4 D); frictionless, so it acts on u_z only:
+indenter's face (current r < 0.4 D, with a smooth rim weight s(r) over the last 0.02 D);
+frictionless, so it acts on u_z only:
 
-    Pi = Pi_shell(u) + k/2 sum_i <z_i - z_I>_+^2 + F z_I
+    Pi = Pi_shell(u) + k/2 sum_i s(r_i) <z_i - z_I>_+^2 + F z_I
 
 Tracing F by pseudo-arclength (``loading.trace_snap``), like the field and the pressure, passes
 limit points of the force and of the travel alike. The blocking force is the largest F on the
 path before the dot snaps (the force falls 10 % past a fold) or is pressed flat (the pole
 reaches the clamp plane): the paper's "maximum of f, beyond which the shell undergoes
-snap-through" (section 5.1). The
-penalty k = 1e4 E t keeps the penetration near 1e-4 t; ten times softer moves the blocking
-force by 0.005 % at t = 0.2 mm and 0.3 % at t = 0.1 mm.
+snap-through" (section 5.1). The penalty k = 1e4 E t keeps the penetration near 1e-4 t; ten
+times softer moves the blocking force by 0.005 % at t = 0.2 mm and 0.3 % at t = 0.1 mm.
 """
 from dataclasses import dataclass
 
@@ -28,6 +28,7 @@ INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
 # dot is still ON. The blocking force is the largest force before a fall of 10 %, or before
 # the pole is pressed down to the clamp plane (the dot is then flat: erased).
 SNAP_FORCE_DROP = 0.10
+RIM_WIDTH_RATIO = 0.02
 PENALTY = 1e4                   # contact stiffness per node, in units of E t
 
 
@@ -50,31 +51,57 @@ class _Indenter:
         self.top = self.plate.top_face()
         self.radius = 0.5 * INDENTER_DIAMETER_RATIO * fab.design.diameter
         self.k = PENALTY * fab.material.youngs_modulus * fab.design.thickness
+        self.rim_width = RIM_WIDTH_RATIO * fab.design.diameter
 
-    def gaps(self, U):
-        """Penetration of every top-face node under the indenter (<= 0 where not in contact)."""
+    def _rim(self, r):
+        """Smooth rim: weight 1 inside r < R - w, 0 outside R, smoothstep between (and its
+        first two r-derivatives). A sharp rim would switch a penetrating node's force off in one
+        step as it slides out, which stalls arclength; w = 2 % of D, a small fillet."""
+        x = np.clip((self.radius - r) / self.rim_width, 0.0, 1.0)
+        inside = (x > 0) & (x < 1)
+        s = x * x * (3 - 2 * x)
+        ds = np.where(inside, -6 * x * (1 - x) / self.rim_width, 0.0)
+        d2s = np.where(inside, (6 - 12 * x) / self.rim_width ** 2, 0.0)
+        return s, ds, d2s
+
+    def current(self, U):
         idx = self.top
         r = self.plate.locations[0, idx] + U[self.plate.r_dofs[idx]]
         z = self.plate.locations[1, idx] + U[self.plate.z_dofs[idx]]
+        return r, z
+
+    def gaps(self, U):
+        """Penetration of every top-face node under the indenter (<= 0 where not in contact)."""
+        r, z = self.current(U)
         return np.where(r < self.radius, z - U[self.n], -np.inf)
 
+    @staticmethod
+    def _contact(g):
+        """Force law k h(g) of a node, its slope and its energy k H(g): the plain penalty."""
+        return g, np.ones_like(g), 0.5 * g * g
+
     def tangent(self, U, force):
-        r, K, _ = self.shell(U[: self.n], 0.0)
-        g = self.gaps(U)
-        act = g > 0
-        zd = self.plate.z_dofs[self.top[act]]
-        kg = self.k * g[act]
-        R = np.append(r, force - kg.sum())
-        R[zd] += kg
-        m = len(zd)
-        ones = np.ones(m)
-        C = sp.coo_matrix((np.r_[self.k * ones, -self.k * ones, -self.k * ones, [self.k * m]],
-                           (np.r_[zd, zd, np.full(m, self.n), [self.n]],
-                            np.r_[zd, np.full(m, self.n), zd, [self.n]])),
-                          shape=(self.n + 1, self.n + 1))
-        K = sp.bmat([[K, None], [None, sp.csr_matrix((1, 1))]], format="csr") + C.tocsr()
-        dR = np.zeros(self.n + 1)
-        dR[self.n] = 1.0
+        """Shell plus contact energy k/2 s(r_i) g_i^2, g_i = z_i - z_I > 0, plus F z_I."""
+        r_shell, K, _ = self.shell(U[: self.n], 0.0)
+        r, z = self.current(U)
+        g = z - U[self.n]
+        act = (g > 0) & (r < self.radius)
+        s, ds, d2s = self._rim(r[act])
+        h, dh, H = self._contact(g[act])
+        rd, zd = self.plate.r_dofs[self.top[act]], self.plate.z_dofs[self.top[act]]
+        k, n = self.k, self.n
+        R = np.append(r_shell, force - np.sum(k * s * h))
+        R[zd] += k * s * h
+        R[rd] += k * ds * H
+        iz = np.full(len(zd), n)
+        cols = np.r_[zd, iz, zd, iz, rd, zd, rd, iz, rd]
+        rows = np.r_[zd, zd, iz, iz, rd, rd, zd, rd, iz]
+        vals = np.r_[k * s * dh, -k * s * dh, -k * s * dh, k * s * dh, k * d2s * H,
+                     k * ds * h, k * ds * h, -k * ds * h, -k * ds * h]
+        C = sp.coo_matrix((vals, (rows, cols)), shape=(n + 1, n + 1)).tocsr()
+        K = sp.bmat([[K, None], [None, sp.csr_matrix((1, 1))]], format="csr") + C
+        dR = np.zeros(n + 1)
+        dR[n] = 1.0
         return R, K, dR
 
 
