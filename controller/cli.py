@@ -100,12 +100,33 @@ def _add_power(sub):
     from coils.cli import register
     p = register(sub)
     p.add_argument("--config", metavar="FILE", help="device configuration (YAML); default: shipped")
+    p.add_argument("--write-pressure-kPa", type=_float, default=0.0,
+                   help="chamber pressure difference while writing (suction < 0) at which the "
+                        "dot's critical field is computed, when --critical-field-mT is not given")
     p.set_defaults(run=_run_power)
+
+
+def _dot_critical_field(cfg, pressure_kPa):
+    """The configured dot's ON->OFF critical field (T) from the FE model, at the write pressure.
+
+    Until the response surface lands this runs the dot model (a few seconds); the coils never
+    take a hand-set threshold when the physics can say what it is."""
+    from dotfe.fabrication import fabricate
+    from dotfe.loading import critical_load, pressurize
+    print(f"  ... critical field of the configured dot at dP = {pressure_kPa:g} kPa (dotfe)",
+          file=sys.stderr, flush=True)
+    fab = fabricate(cfg.dot, cfg.material, cfg.mesh)
+    u = pressurize(fab, fab.u_on, pressure_kPa * 1e3)
+    return critical_load(fab, u, "field", pressure_kPa * 1e3).critical_load
 
 
 def _run_power(args):
     from coils.cli import run_power
-    return run_power(args, load_config(args.config).coils)
+    cfg = load_config(args.config)
+    field = None
+    if args.critical_field_mT is None:
+        field = _dot_critical_field(cfg, args.write_pressure_kPa)
+    return run_power(args, cfg.coils, critical_field_T=field)
 
 
 def build_parser():
@@ -122,7 +143,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, ValueError, OSError) as err:
+    except (ConfigError, ValueError, OSError, RuntimeError) as err:  # incl. ContinuationFailure
         print(f"braille-sim: error: {err}", file=sys.stderr)
         return 2
 

@@ -105,15 +105,31 @@ def _elastic(model):
     return tangent
 
 
+def buckling_onset_strain(design):
+    """Thin-plate radial strain at which a clamped plate buckles: N_cr = 14.68 D_flex / a^2
+    (Timoshenko and Gere), i.e. 14.68 t^2 / (12 (1 + nu) a^2) with nu = 1/2."""
+    return 14.68 * design.thickness ** 2 / (18.0 * design.plate_radius ** 2)
+
+
+def _check_buckles(design):
+    """Refuse a pre-stretch that cannot buckle the plate. Transverse shear makes thick plates
+    buckle somewhat below the thin-plate strain, so only less than half of it is refused."""
+    onset = buckling_onset_strain(design)
+    if design.edge_compression_strain < 0.5 * onset:
+        raise ValueError(
+            f"prestretch {design.prestretch:g} cannot buckle a {design.thickness * 1e3:g} mm plate: "
+            f"its edge strain {design.edge_compression_strain:.3g} is below half the buckling "
+            f"strain {onset:.3g} (thin-plate theory)")
+
+
 def fabricate(design, material, mesh_spec, steps=16):
     """Run the fabrication step; returns a ``Fabricated`` on the flat reference, in the ON state."""
+    _check_buckles(design)
     w0 = mesh_spec.imperfection_ratio * design.thickness
     imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
     problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
-    # enter the buckling in small steps: half the thin-plate critical strain of a clamped plate,
-    # 14.68 D_flex / (a^2 N) = 14.68 t^2 / (12 (1 + nu) a^2), nu = 1/2 (Timoshenko and Gere)
-    onset = 14.68 * design.thickness ** 2 / (18.0 * design.plate_radius ** 2)
-    first = 0.5 * onset / design.edge_compression_strain
+    # enter the buckling in small steps: half the thin-plate onset strain
+    first = 0.5 * buckling_onset_strain(design) / design.edge_compression_strain
     u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, first=first)
     # carry the current positions to the flat reference: u_flat = x - X_flat at every dof location
     flat = DotModel(build_plate_mesh(design, mesh_spec), material)

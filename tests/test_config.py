@@ -75,6 +75,13 @@ def test_cli_gives_one_line_errors(capsys, tmp_path):
     assert err.count("\n") == 0 and "missing unit" in err
 
 
+def test_a_prestretch_that_cannot_buckle_the_plate_is_refused(capsys):
+    # thin-plate onset strain 14.68 t^2 / (18 a^2) = 0.062 at t = 0.2 mm: lambda = 0.001 is far below
+    assert main(["dot", "--prestretch", "0.001"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "cannot buckle" in err and err.startswith("braille-sim: error:")
+
+
 def test_dataclasses_are_frozen():
     with pytest.raises(dataclasses.FrozenInstanceError):
         DeviceConfig().dot.thickness = 1.0
