@@ -2,6 +2,7 @@
 from pathlib import Path
 
 from dotfe.characterize import (HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN)
+from dotfe.stability import CREASE_STRETCH
 
 
 def dot_summary_json(r):
@@ -10,7 +11,8 @@ def dot_summary_json(r):
             "critical_pressure_kPa", "critical_field_mT", "critical_field_off_to_on_mT",
             "blocking_force_mN", "field_sweep_pressure_kPa", "field_sweep_critical_field_mT",
             "force_sweep_pressure_kPa", "force_sweep_blocking_force_mN",
-            "elements_through_thickness", "elements_along_radius")
+            "elements_through_thickness", "elements_along_radius", "pole_stretch_min_on",
+            "pole_stretch_min_writing")
     out = {k: getattr(r, k) for k in keys}
     out["meets"] = r.constraints()
     out["converged"] = r.converged
@@ -43,6 +45,11 @@ def dot_report(r):
         lines.append(f"  B_c at dP = {p:8.2f} kPa      {b:10.1f} mT")
     for p, f in zip(r.force_sweep_pressure_kPa, r.force_sweep_blocking_force_mN):
         lines.append(f"  F   at dP = {p:8.2f} kPa      {f:10.2f} mN")
+    if r.pole_stretch_min_on is not None:
+        worst = min(v for v in (r.pole_stretch_min_on, r.pole_stretch_min_writing) if v is not None)
+        note = (f"   below {CREASE_STRETCH:g}: the concave face may crease (not resolved)"
+                if worst < CREASE_STRETCH else "")
+        lines.append(f"  smallest stretch near the pole  {worst:8.3f}{note}")
     lines.append(f"  converged: {'yes' if r.converged else 'NO'}   "
                  f"(time {sum(r.seconds.values()):.1f} s)")
     lines += [f"  failure: {f}" for f in r.failures]

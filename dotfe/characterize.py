@@ -16,6 +16,7 @@ from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.fabrication import fabricate
 from dotfe.loading import critical_load, pressurize
 from dotfe.reading import blocking_force
+from dotfe.stability import min_pole_stretch
 
 # braille constraints (paper section 2: World Blind Union and Library of Congress specifications)
 HEIGHT_RANGE_MM = (0.4, 0.9)
@@ -50,6 +51,10 @@ class Characterization:
     field_path_pole_mm: list = field(default_factory=list)
     indentation_travel_mm: list = field(default_factory=list)
     indentation_force_mN: list = field(default_factory=list)
+    # smallest principal stretch near the pole, ON state and along the writing path to the snap
+    # (a crease guide: below stability.CREASE_STRETCH the concave face may crease)
+    pole_stretch_min_on: float = None
+    pole_stretch_min_writing: float = None
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
     seconds: dict = field(default_factory=dict)
@@ -131,6 +136,7 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     if fab is None:
         return res
     res.height_mid_mm, res.height_top_mm = (round(h * 1e3, 6) for h in fab.heights())
+    res.pole_stretch_min_on = round(min_pole_stretch(fab.model, fab.u_on), 4)
     prof = fab.profile()
     res.profile_r_mm, res.profile_z_mm = _mm(prof[0]), _mm(prof[1])
 
@@ -141,6 +147,9 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     snap = run("critical_field", critical_load, fab, fab.u_on, "field")
     if snap is not None:
         res.critical_field_mT = round(snap.critical_load * 1e3, 4)
+        upto = int(np.argmax(snap.loads)) + 1
+        res.pole_stretch_min_writing = round(min(min_pole_stretch(fab.model, p.u)
+                                                 for p in snap.path[:upto]), 4)
         res.field_path_field_mT = [round(b * 1e3, 4) for b in snap.loads]
         res.field_path_pole_mm = _mm(snap.pole)
         res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]

@@ -31,3 +31,23 @@ def critical_mode(problem, u, lam):
 
 def lowest_eigenvalue(problem, u, lam):
     return critical_mode(problem, u, lam)[0]
+
+
+# Creasing of a neo-Hookean surface under plane-strain compression sets in at a stretch of about
+# 0.65 (Hong, Zhao and Suo, Appl. Phys. Lett. 95, 111901, 2009), well before Biot's linear
+# wrinkling at 0.54: a crease is a large-amplitude, short-wavelength instability that no mesh
+# here resolves. The half-space, plane-strain value is a guide for a bent plate, not a bound.
+CREASE_STRETCH = 0.65
+POLE_REGION = 0.25     # the pole region: R < 0.25 a0, where the concave face is most compressed
+
+
+def min_pole_stretch(model, u):
+    """Smallest principal stretch at the quadrature points of the pole region (R < a0 / 4)."""
+    F = model.deformation_gradient(u)
+    R = np.asarray(model.plate.basis.global_coordinates())[0]
+    near = R < POLE_REGION * model.plate.plate_radius
+    a = F[0] ** 2 + F[2] ** 2            # C = F^T F in the (r, z) block, and the hoop C_tt
+    b = F[0] * F[1] + F[2] * F[3]
+    d = F[1] ** 2 + F[3] ** 2
+    c_min = 0.5 * (a + d) - np.sqrt(0.25 * (a - d) ** 2 + b * b)
+    return float(np.sqrt(min(c_min[near].min(), (F[4][near] ** 2).min())))

@@ -58,6 +58,9 @@ def test_uniform_radial_compression_of_a_flat_disk_matches_plane_stress():
     assert np.allclose(u[plate.r_dofs], -eps * R, atol=1e-3 * eps * a)
     thickening = 2 * nu / (1 - nu) * eps   # eps_zz of plane stress
     assert np.allclose(u[plate.z_dofs], thickening * Z, atol=1e-3 * eps * design.thickness)
+    # the crease guide reads the smallest principal stretch: here radial = hoop = 1 - eps
+    from dotfe.stability import min_pole_stretch
+    assert min_pole_stretch(model, u) == pytest.approx(1 - eps, abs=1e-3 * eps)
 
 
 def test_buckling_onset_of_a_clamped_thin_plate_matches_classical_theory():
