@@ -38,7 +38,7 @@ def test_uniform_radial_compression_of_a_flat_disk_matches_plane_stress():
     """Edge pushed in by eps a, faces free: u_r = -eps R, sigma_rr = sigma_tt = -E eps/(1-nu).
 
     Analytic small-strain solution; at eps = 1e-5 the geometric nonlinearity is O(eps), so 1 %
-    is a loose bound (the agreement is ~1e-4)."""
+    is a loose bound (measured agreement 2.5e-5)."""
     design, mat = DotDesign(thickness=0.2e-3, prestretch=0.15), Material()
     model = DotModel(build_plate_mesh(design, MeshSpec(2, 2.0)), mat)
     plate = model.plate
@@ -67,7 +67,8 @@ def test_buckling_onset_of_a_clamped_thin_plate_matches_classical_theory():
     """N_cr = 14.68 D_flex / a^2 (clamped circular plate, Timoshenko and Gere) at t/D = 0.02.
 
     The flat plate is compressed until the tangent's lowest eigenvalue crosses zero. Thin-plate
-    theory neglects transverse shear (t/a = 0.04 here: under 1 %), so 5 % is the issue's bound."""
+    theory neglects transverse shear (t/a = 0.04 here: under 1 %); the FE comes out 3.5 % stiff
+    (two P2 elements through t of a nearly incompressible plate), inside the issue's 5 %."""
     design = DotDesign(thickness=0.029e-3, prestretch=0.01, diameter=1.45e-3)
     mat = Material()
     model = DotModel(build_plate_mesh(design, MeshSpec(2, 2.0)), mat)
@@ -110,7 +111,7 @@ def test_on_and_off_states_snap_at_the_same_field(default_dot):
 def test_pressure_mirror_symmetry_and_monotonic_assist(default_dot):
     """B_c^{OFF->ON}(dP) = B_c^{ON->OFF}(-dP) up to which face the pressure acts on, and suction
     lowers the ON->OFF field. The face difference moves the load by ~t/h of the shell's area
-    change; 5 % covers it at |dP| = 30 kPa (measured difference ~2 %)."""
+    change; 5 % covers it at |dP| = 30 kPa (measured difference 0.5 %)."""
     dp = 30e3
     down = critical_load(default_dot, pressurize(default_dot, default_dot.u_on, -dp), "field", -dp)
     up = critical_load(default_dot, pressurize(default_dot, default_dot.u_off, dp), "field", dp)
