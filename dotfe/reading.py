@@ -5,14 +5,15 @@ is the load. Contact with the top face is a penalty, node by node, for the nodes
 indenter's face (current r < 0.4 D, with a smooth rim weight s(r) over the last 0.02 D);
 frictionless, so it acts on u_z only:
 
-    Pi = Pi_shell(u) + k/2 sum_i s(r_i) <z_i - z_I>_+^2 + F z_I
+    Pi = Pi_shell(u) + k sum_i s(r_i) H(<z_i - z_I>_+) + F z_I,   H(g) -> g^2 / 2 past a ramp
 
 Tracing F by pseudo-arclength (``loading.trace_snap``), like the field and the pressure, passes
 limit points of the force and of the travel alike. The blocking force is the largest F on the
 path before the dot snaps (the force falls 10 % past a fold) or is pressed flat (the pole
 reaches the clamp plane): the paper's "maximum of f, beyond which the shell undergoes
-snap-through" (section 5.1). The penalty k = 1e4 E t keeps the penetration near 1e-4 t; ten
-times softer moves the blocking force by 0.005 % at t = 0.2 mm and 0.3 % at t = 0.1 mm.
+snap-through" (section 5.1). The penalty k = 1e4 E t, ramped in over 1e-3 t of penetration,
+keeps the penetration near 1e-4 t; the blocking force at t = 0.2 mm agrees with an exact
+(Lagrange, active-set) contact under displacement control to 0.01 % (60.23 mN both).
 """
 from dataclasses import dataclass
 
@@ -29,6 +30,9 @@ INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
 # the pole is pressed down to the clamp plane (the dot is then flat: erased).
 SNAP_FORCE_DROP = 0.10
 RIM_WIDTH_RATIO = 0.02
+# the penalty stiffness ramps up over this penetration (/ t): 1e-4 t still lets a node leaving
+# the inner edge of a contact ring stall the path (t = 0.1 mm; D/t = 22.7 at lambda = 0.1)
+CONTACT_RAMP_RATIO = 1e-3
 PENALTY = 1e4                   # contact stiffness per node, in units of E t
 
 
@@ -52,6 +56,7 @@ class _Indenter:
         self.radius = 0.5 * INDENTER_DIAMETER_RATIO * fab.design.diameter
         self.k = PENALTY * fab.material.youngs_modulus * fab.design.thickness
         self.rim_width = RIM_WIDTH_RATIO * fab.design.diameter
+        self.delta = CONTACT_RAMP_RATIO * fab.design.thickness
 
     def _rim(self, r):
         """Smooth rim: weight 1 inside r < R - w, 0 outside R, smoothstep between (and its
@@ -75,13 +80,20 @@ class _Indenter:
         r, z = self.current(U)
         return np.where(r < self.radius, z - U[self.n], -np.inf)
 
-    @staticmethod
-    def _contact(g):
-        """Force law k h(g) of a node, its slope and its energy k H(g): the plain penalty."""
-        return g, np.ones_like(g), 0.5 * g * g
+    def _contact(self, g):
+        """Force law k h(g) of a node, its slope h' and its energy k H(g) (dH = h): a penalty
+        whose stiffness ramps up over the first ``delta`` of penetration instead of jumping on
+        at g = 0, so a node at the edge of a contact ring can come and go without Newton
+        cycling between the two stiffnesses."""
+        d = self.delta
+        lo = g < d
+        h = np.where(lo, g * g / (2 * d), g - d / 2)
+        dh = np.where(lo, g / d, 1.0)
+        H = np.where(lo, g ** 3 / (6 * d), g * g / 2 - d * g / 2 + d * d / 6)
+        return h, dh, H
 
     def tangent(self, U, force):
-        """Shell plus contact energy k/2 s(r_i) g_i^2, g_i = z_i - z_I > 0, plus F z_I."""
+        """Shell plus contact energy k s(r_i) H(g_i), g_i = z_i - z_I > 0, plus F z_I."""
         r_shell, K, _ = self.shell(U[: self.n], 0.0)
         r, z = self.current(U)
         g = z - U[self.n]
