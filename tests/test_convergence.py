@@ -2,7 +2,7 @@
 
 The production mesh (4 P2 elements through t, aspect ratio 1) against its refinement (every
 element split in two both ways: 8 through t), at the default design t = 0.2 mm, lambda = 0.15.
-Measured on this machine (closing note of issue 2): h changes 0.3 %, F 0.7 %, B_c 2.2 %. The
+Measured on this machine (closing note of issue 2): h changes 0.3 %, F 0.4 %, B_c 2.2 %. The
 issue asks for under 2 %: h and F meet it; B_c misses it by 0.2 points, and its assertion says
 so rather than hide it behind a loose bound on all three.
 """
