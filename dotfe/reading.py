@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from dotfe.continuation import Problem, newton
+from dotfe.continuation import NewtonOptions, Problem, newton
 from dotfe.loading import trace_snap, _tangent
 
 INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
@@ -127,8 +127,10 @@ def blocking_force(fab, u_start, pressure=0.0):
     # first touch: a small force on the pole, equilibrated (the indenter needs a contact)
     z_top = ind.gaps(np.append(u_start, 0.0))
     touch = 1e-4 * E * t ** 2
-    U0 = np.append(u_start, np.max(z_top) - touch / ind.k)
-    U0, _ = newton(problem, U0, touch)
+    g0 = np.sqrt(2 * ind.delta * touch / ind.k)      # the pole's penetration on the ramp
+    U0 = np.append(u_start, np.max(z_top) - g0)
+    # on the ramp the first contact is a degenerate (g^2) root: Newton converges linearly there
+    U0, _ = newton(problem, U0, touch, NewtonOptions(max_iterations=60))
     snap = trace_snap(fab, problem, U0, touch, unload=SNAP_FORCE_DROP, ends_flat=True)
     z = np.array([p.u[ind.n] for p in snap.path])
     blocking = max(float(snap.loads.max()), max((f.load for f in snap.folds), default=0.0))
