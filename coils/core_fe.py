@@ -111,8 +111,8 @@ class CoreSolution:
         return (-d_az * scale).reshape(rho.shape), (d_ra / r * scale).reshape(rho.shape)
 
 
-def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
-    """Solve the coil with its core at ``current`` A; a ``CoreSolution``."""
+def _problem(config, current):
+    """(basis, current density per quadrature point at ``current``, core mask, fixed dofs)."""
     g, c = config.coil, config.core
     mesh = core_mesh(config)
     basis = Basis(mesh, ElementTriP2())
@@ -123,8 +123,13 @@ def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
     n = coil_properties(g).turns
     j_cells = np.where(in_coil, n * current / ((g.outer_radius - g.inner_radius) * g.length), 0)
     j = np.repeat(j_cells[:, None], basis.X.shape[1], axis=1)  # per quadrature point
-    a = np.zeros(basis.N)
-    fixed = basis.get_dofs().all()
+    return basis, j, in_core, basis.get_dofs().all()
+
+
+def _newton(config, basis, j, in_core, fixed, a, tol, max_newton):
+    """Newton's method on the full tangent from the potential ``a``; the solved potential."""
+    c = config.core
+    a = a.copy()
     for _ in range(max_newton):
         prev = basis.interpolate(a)
         b_r, b_z = _flux_density(prev.grad, np.asarray(prev), basis.global_coordinates().value[0])
@@ -139,6 +144,35 @@ def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
         a += da
         if np.linalg.norm(da) <= tol * max(np.linalg.norm(a), 1e-30):
             break
-    linkage = (LinearForm(lambda v, w: w.J * v * w.x[0]).assemble(basis, J=j) @ a)
-    inductance = 2 * np.pi * linkage / current ** 2
+    return a
+
+
+def _linkage(basis, j, a):
+    """int J A dV / (2 pi) over the winding (J at the solved current)."""
+    return LinearForm(lambda v, w: w.J * v * w.x[0]).assemble(basis, J=j) @ a
+
+
+def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
+    """Solve the coil with its core at ``current`` A; a ``CoreSolution``."""
+    basis, j, in_core, fixed = _problem(config, current)
+    a = _newton(config, basis, j, in_core, fixed, np.zeros(basis.N), tol, max_newton)
+    inductance = 2 * np.pi * _linkage(basis, j, a) / current ** 2
     return CoreSolution(basis, a, current, inductance)
+
+
+def flux_linkage_curve(config, currents, tol=1e-8, max_newton=30):
+    """Flux linkage psi(i) (Wb-turns) of the coil with its core at each of the positive,
+    increasing ``currents`` (A): psi = int J A dV / i = N times the winding's mean flux, so
+    the magnetic energy of the (hysteresis-free) core is int i dpsi. One mesh; each Newton
+    solve starts from the previous current's potential scaled (continuation)."""
+    currents = np.asarray(currents, float)
+    if currents.size == 0 or np.any(currents <= 0) or np.any(np.diff(currents) <= 0):
+        raise ValueError("currents: must be positive and increasing")
+    basis, j_unit, in_core, fixed = _problem(config, 1.0)
+    a, last, psi = np.zeros(basis.N), None, []
+    for current in currents:
+        start = a * (current / last) if last else a
+        a = _newton(config, basis, j_unit * current, in_core, fixed, start, tol, max_newton)
+        psi.append(2 * np.pi * _linkage(basis, j_unit, a))
+        last = current
+    return np.array(psi)

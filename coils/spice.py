@@ -3,7 +3,13 @@
 The circuit: an ideal source behind ``source_resistance`` feeds the rail; a bulk capacitor
 (with its ESR) holds the rail up; each coil hangs between the two legs of its own H-bridge of
 four N-channel MOSFETs (SPICE level 1, bulk tied to source) with a body diode across each.
-A coil is its resistance in series with its inductance. Positive polarity turns on the high
+A coil is its resistance in series with its inductance: a linear inductor (air core), or,
+where the spec gives the coil a ``flux_table`` (a soft-magnetic core), a flux-state element:
+node psi<k> integrates the coil's voltage (a behavioural current source v(m, b) charging
+1/PSI_SCALE farad, so v(psi) = PSI_SCALE * psi, psi = int v dt) and a behavioural current
+source i = I(psi) -- the inverse of the core's flux-linkage curve, piecewise linear through
+the table, odd in psi -- carries the coil current. No hysteresis: the energy the coil holds
+is int i dpsi, a function of psi alone. Positive polarity turns on the high
 switch of leg A and the low switch of leg B (current A -> B, field up: sets a dot), negative
 polarity the other pair (field down: erases). When the gates turn off, the current decays
 through the opposite pair's body diodes back into the rail (fast decay).
@@ -38,11 +44,14 @@ import numpy as np
 INSTALL_HINT = "ngspice not found: install it with 'apt-get install libngspice0' (Debian/Ubuntu)"
 MIN_NGSPICE_VERSION = 30   # shared-library API with the vector callbacks PySpice uses
 TASKS_PER_WORKER = 40
-CIRCUIT_VERSION = 3         # bump whenever the netlist changes: it keys the pulse library
+CIRCUIT_VERSION = 4         # bump whenever the netlist changes: it keys the pulse library
 THERMAL_VOLTAGE = 0.025852  # V, kT/q at 300 K
 DIODE_EMISSION = 1.5        # a power-diode ideality factor, design choice
 COSS, CISS = 200e-12, 1e-9  # F: output and input capacitance, small SO-8 MOSFET order
 GATE_RESISTANCE = 10.0      # ohm: gate driver plus gate resistor, design choice
+PSI_SCALE = 1e4             # V per weber-turn at a flux node: psi ~ 1e-4 Wb lands near 1 V,
+                            # well above vntol, so the flux is solved to reltol
+FLUX_LEAK = 1e9             # ohm across a flux node: a DC path (time constant 1e5 s)
 
 
 # Tight tolerances first; looser ones only if ngspice gives up ("timestep too small").
@@ -139,7 +148,10 @@ def _add_coil(circuit, k, coil, bridge, end_time):
         _add_switch(circuit, f"q{q}_{k}", top, f"d{q}_{k}", source, f"g{q}_{k}")
     circuit.V(f"coil{k}", a, f"c{k}", 0.0)
     circuit.R(f"coil{k}", f"c{k}", f"m{k}", coil["resistance"])
-    circuit.L(f"coil{k}", f"m{k}", b, coil["inductance"])
+    if "flux_table" in coil:
+        _add_flux_coil(circuit, k, coil["flux_table"], f"m{k}", b)
+    else:
+        circuit.L(f"coil{k}", f"m{k}", b, coil["inductance"])
     high, low = (1, 4) if coil["polarity"] > 0 else (3, 2)
     sources = {1: a, 2: circuit.gnd, 3: b, 4: circuit.gnd}
     window = _gate_pwl(coil["delay"], coil["width"], bridge["switching_time"],
@@ -152,6 +164,29 @@ def _add_coil(circuit, k, coil, bridge, end_time):
                                                  values=window)
         else:
             circuit.V(f"g{q}_{k}", f"g{q}_{k}", sources[q], 0.0)
+
+
+def flux_pwl_points(table):
+    """(psi, i) breakpoints of the odd current-of-flux curve from a table of i >= 0."""
+    current = np.asarray(table["current"], float)
+    psi = np.asarray(table["linkage"], float)
+    if current[0] != 0 or psi[0] != 0 or np.any(np.diff(psi) <= 0) or np.any(np.diff(current) <= 0):
+        raise ValueError("flux_table: needs (0, 0) first and increasing current and linkage")
+    return np.concatenate([-psi[:0:-1], psi]), np.concatenate([-current[:0:-1], current])
+
+
+def _add_flux_coil(circuit, k, table, plus, minus):
+    """The saturating coil k between ``plus`` and ``minus``: flux node psi<k> and the
+    behavioural coil current I(psi) (see the module docstring)."""
+    node = f"psi{k}"
+    circuit.BehavioralSource(f"flux{k}", circuit.gnd, node,
+                             current_expression=f"v({plus}, {minus})")
+    circuit.C(f"flux{k}", node, circuit.gnd, 1.0 / PSI_SCALE)
+    circuit.R(f"flux{k}", node, circuit.gnd, FLUX_LEAK)
+    psi, current = flux_pwl_points(table)
+    pairs = ", ".join(f"{PSI_SCALE * p:.12g}, {i:.12g}" for p, i in zip(psi, current))
+    circuit.BehavioralSource(f"coil{k}", plus, minus,
+                             current_expression=f"pwl(v({node}), {pairs})")
 
 
 def _add_chopper(circuit, k, coil, bridge, window, gate, source):
@@ -210,6 +245,9 @@ def run_transient_here(spec):
     for node in ["src", "rail", "cap"] + [f"{p}{k}" for k in range(len(spec["coils"]))
                                           for p in ("a", "b")]:
         out[f"v_{node}"] = np.array(analysis.nodes[node], dtype=float)
+    for k, coil in enumerate(spec["coils"]):
+        if "flux_table" in coil:   # flux linkage (Wb-turns) of a saturating coil
+            out[f"psi_coil{k}"] = np.array(analysis.nodes[f"psi{k}"], dtype=float) / PSI_SCALE
     for name, branch in analysis.branches.items():
         out[f"i_{name}"] = np.array(branch, dtype=float)
     return out
