@@ -66,10 +66,8 @@ class Fabricated:
         plate = self.plate
         R, Z = plate.locations
         z_face = {"mid": 0.0, "top": plate.thickness / 2, "bottom": -plate.thickness / 2}[face]
+        # the element count through t is even, so a row of nodes lies on the mid-surface
         idx = np.nonzero(np.isclose(Z, z_face, atol=1e-6 * plate.thickness))[0]
-        if len(idx) == 0:  # odd element count: no row of nodes on the mid-surface
-            top, bottom = (self.profile(u, f) for f in ("top", "bottom"))
-            return 0.5 * (top + bottom)
         idx = idx[np.argsort(R[idx])]
         return np.vstack([R[idx] + u[plate.r_dofs[idx]], Z[idx] + u[plate.z_dofs[idx]]])
 

@@ -19,7 +19,7 @@ from skfem import BilinearForm, LinearForm
 
 from dotfe import kinematics as kin
 from dotfe.design import MU0
-from dotfe.material import min_jacobian, stress_and_tangent
+from dotfe.material import energy_density, min_jacobian, stress_and_tangent
 
 
 def _surface_position(w):
@@ -156,7 +156,6 @@ class DotModel:
 
     def energy(self, u):
         """Elastic strain energy (J), for energy-based checks."""
-        from dotfe.material import energy_density
         return float(np.sum(energy_density(self.deformation_gradient(u), self.G, self.K) * self.dV))
 
     def residual(self, u, field=0.0, pressure=0.0, with_tangent=True):

@@ -29,9 +29,6 @@ def critical_mode(problem, u, lam):
     return float(vals[0]), participation_ratio(vecs[:, 0])
 
 
-def lowest_eigenvalue(problem, u, lam):
-    return critical_mode(problem, u, lam)[0]
-
 
 # Creasing of a neo-Hookean surface under plane-strain compression sets in at a stretch of about
 # 0.65 (Hong, Zhao and Suo, Appl. Phys. Lett. 95, 111901, 2009), well before Biot's linear
