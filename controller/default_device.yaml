@@ -10,7 +10,7 @@ material:
   bulk_to_shear_ratio: 100 # [paper] section 5.2: bulk modulus 100 G, G = E / 3
   remanence_T: 0.1689      # [paper] section 5.1: B^r = mu0 M, M = 134.4 kA/m
 mesh:
-  elements_through_thickness: 4
+  elements_through_thickness: 6   # 6 -> 12 changes h, B_c, F by under 2 % (tests/test_convergence.py)
   max_aspect_ratio: 1.0
   imperfection_ratio: 0.01 # [paper] section 5.2: initial perturbation 0.01 t
 # coils: see coils/config.py for the source of each default

@@ -90,7 +90,7 @@ class MeshSpec:
     overestimate B_c by over 10 %), so they are set directly; along the radius the count follows
     from the largest element aspect ratio.
     """
-    elements_through_thickness: int = 4
+    elements_through_thickness: int = 6
     max_aspect_ratio: float = 1.0
     imperfection_ratio: float = 0.01  # initial out-of-plane perturbation / t (paper section 5.2)
 

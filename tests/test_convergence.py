@@ -1,10 +1,10 @@
 """Mesh convergence of the production mesh (slow: run with `make test-slow`).
 
-The production mesh (4 P2 elements through t, aspect ratio 1) against its refinement (every
-element split in two both ways: 8 through t), at the default design t = 0.2 mm, lambda = 0.15.
-Measured on this machine (closing note of issue 2): h changes 0.3 %, F 0.4 %, B_c 2.2 %. The
-issue asks for under 2 %: h and F meet it; B_c misses it by 0.2 points, and its assertion says
-so rather than hide it behind a loose bound on all three.
+The production mesh (6 P2 elements through t, aspect ratio 1) against its refinement (every
+element split in two both ways: 12 through t), at the default design t = 0.2 mm, lambda = 0.15.
+Measured on this machine (closing note of issue 2): h changes 0.06 %, B_c 1.5 %, F 0.35 %,
+under the issue's 2 %. (With 4 through t, B_c changed 2.2 % on refining: why the production
+mesh has 6.)
 """
 import pytest
 
@@ -26,5 +26,5 @@ def test_production_mesh_is_converged():
     h1, b1, f1 = _numbers(MeshSpec().refined())
     assert h0 == pytest.approx(h1, rel=0.02)
     assert f0 == pytest.approx(f1, rel=0.02)
-    assert b0 == pytest.approx(b1, rel=0.025)   # 2.2 % measured: see the module doc
+    assert b0 == pytest.approx(b1, rel=0.02)
     assert b0 > b1                              # coarse meshes are too stiff: B_c falls on refining
