@@ -79,13 +79,11 @@ def clamped_problem(model, design, tangent, fraction):
     push = design.plate_radius - design.clamp_radius
     fixed = np.concatenate([plate.r_dofs[axis], plate.r_dofs[edge], plate.z_dofs[edge]])
     move = np.concatenate([np.zeros(len(axis)), -push * np.ones(len(edge)), np.zeros(len(edge))])
-    E = model.material.youngs_modulus
-    if fraction is None:       # the push is the load parameter
-        return Problem(tangent, model.ndofs, fixed, np.zeros(len(fixed)), move,
-                       u_scale=design.thickness, lam_scale=1.0,
-                       force_scale=E * design.thickness ** 2)
-    return Problem(tangent, model.ndofs, fixed, fraction * move, None,
-                   u_scale=design.thickness, lam_scale=1.0, force_scale=E * design.thickness ** 2)
+    pushed_by_lam = fraction is None          # the push is the load parameter
+    held = np.zeros(len(fixed)) if pushed_by_lam else fraction * move
+    return Problem(tangent, model.ndofs, fixed, held, move if pushed_by_lam else None,
+                   u_scale=design.thickness, lam_scale=1.0,
+                   force_scale=model.material.youngs_modulus * design.thickness ** 2)
 
 
 def mirror_state(plate, u):

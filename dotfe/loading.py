@@ -41,10 +41,10 @@ def _tangent(model, field_sign=0.0, pressure_sign=0.0, pressure=0.0, field=0.0):
     def tangent(u, lam):
         B = field + field_sign * lam
         P = pressure + pressure_sign * lam
-        r, K = model.residual(u, field=B, pressure=P)
+        r, K, g = model.residual_and_volume_gradient(u, field=B, pressure=P,
+                                                     need_gradient=bool(pressure_sign))
         r_lam = -field_sign * model.field_load
         if pressure_sign:
-            g, _ = model.pressure_load(u, with_tangent=False)
             r_lam = r_lam - pressure_sign * g
         return r, K, r_lam
     return tangent

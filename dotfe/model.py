@@ -102,6 +102,7 @@ class DotModel:
         self.material = material
         basis = plate.basis
         self.B = kin.gradient_operator(basis)
+        self.R = kin.radius(basis)          # reference radius at the quadrature points
         self.dV = kin.volume_weight(basis)
         self.dofs = basis.element_dofs                      # (Nbfun, nelems)
         nb = basis.Nbfun
@@ -160,11 +161,20 @@ class DotModel:
 
     def residual(self, u, field=0.0, pressure=0.0, with_tangent=True):
         """Residual r(u) = f_int - B f_field - dP dV/du, and its tangent."""
+        r, K, _ = self.residual_and_volume_gradient(u, field, pressure, with_tangent,
+                                                    need_gradient=False)
+        return r, K
+
+    def residual_and_volume_gradient(self, u, field=0.0, pressure=0.0, with_tangent=True,
+                                     need_gradient=True):
+        """As ``residual``, plus dV/du (None unless needed or a pressure acts): a pressure
+        continuation needs it as dr/ddP, and it is assembled once for both."""
         f, K = self.internal(u, with_tangent)
         r = f - field * self.field_load
-        if pressure != 0.0:
+        g = None
+        if pressure != 0.0 or need_gradient:
             g, H = self.pressure_load(u, with_tangent)
             r = r - pressure * g
             if with_tangent:
                 K = K - pressure * H
-        return r, K
+        return r, K, g

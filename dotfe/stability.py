@@ -41,8 +41,7 @@ POLE_REGION = 0.25     # the pole region: R < 0.25 a0, where the concave face is
 def min_pole_stretch(model, u):
     """Smallest principal stretch at the quadrature points of the pole region (R < a0 / 4)."""
     F = model.deformation_gradient(u)
-    R = np.asarray(model.plate.basis.global_coordinates())[0]
-    near = R < POLE_REGION * model.plate.plate_radius
+    near = model.R < POLE_REGION * model.plate.plate_radius
     a = F[0] ** 2 + F[2] ** 2            # C = F^T F in the (r, z) block, and the hoop C_tt
     b = F[0] * F[1] + F[2] * F[3]
     d = F[1] ** 2 + F[3] ** 2
