@@ -130,9 +130,14 @@ class Tracer:
     def _norm(self, tu, tl):
         return np.sqrt(self.w_u * tu @ tu + self.w_l * tl * tl)
 
-    def tangent_at(self, u, lam, previous=None, direction=1.0):
-        _, K, r_lam = self.p.reduced(u, lam)
-        lu = spla.splu(K)
+    def tangent_at(self, u, lam, previous=None, direction=1.0, factorized=None):
+        """Unit path tangent at (u, lam); ``factorized`` = (LU, dr/dlam) of the corrector's last
+        iterate saves a factorization (the iterate is within the Newton tolerance of u)."""
+        if factorized is None:
+            _, K, r_lam = self.p.reduced(u, lam)
+            lu = spla.splu(K)
+        else:
+            lu, r_lam = factorized
         tu = -lu.solve(r_lam)
         tl = 1.0
         n = self._norm(tu, tl)
@@ -160,7 +165,7 @@ class Tracer:
             u[self.p.free] += du
             u = self.p.impose(u, lam)
             if _converged(self.p, du, r, opts) and abs(dlam) <= opts.u_tol * self.p.lam_scale * 10:
-                return u, lam, it
+                return u, lam, it, (lu, r_lam)
         raise FloatingPointError("corrector did not converge")
 
     def trace(self, u0, lam0, stop, direction=1.0, on_point=None):
@@ -180,8 +185,10 @@ class Tracer:
                 guess[self.p.free] = u_pred_f
                 guess = self.p.impose(guess, lam_pred)
                 try:
-                    u_new, lam_new, its = self._corrector(guess, lam_pred, tu, tl, u_pred_f, lam_pred)
-                    tu_new, tl_new = self.tangent_at(u_new, lam_new, previous=(tu, tl))
+                    u_new, lam_new, its, lu = self._corrector(guess, lam_pred, tu, tl, u_pred_f,
+                                                              lam_pred)
+                    tu_new, tl_new = self.tangent_at(u_new, lam_new, previous=(tu, tl),
+                                                     factorized=lu)
                     break
                 except (FloatingPointError, RuntimeError, ValueError) as err:
                     ds *= 0.5

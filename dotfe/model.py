@@ -18,8 +18,9 @@ import scipy.sparse as sp
 from skfem import BilinearForm, LinearForm
 
 from dotfe import kinematics as kin
+from dotfe.assembly import CsrPattern, element_arrays
 from dotfe.design import MU0
-from dotfe.material import energy_density, min_jacobian, stress_and_tangent
+from dotfe.material import energy_density
 
 
 def _surface_position(w):
@@ -102,12 +103,11 @@ class DotModel:
         self.material = material
         basis = plate.basis
         self.B = kin.gradient_operator(basis)
+        self._Bt = np.ascontiguousarray(self.B.transpose(2, 3, 0, 1))   # (e, q, c, i)
         self.R = kin.radius(basis)          # reference radius at the quadrature points
         self.dV = kin.volume_weight(basis)
         self.dofs = basis.element_dofs                      # (Nbfun, nelems)
-        nb = basis.Nbfun
-        self._rows = np.repeat(self.dofs[:, None, :], nb, axis=1).ravel()
-        self._cols = np.repeat(self.dofs[None, :, :], nb, axis=0).ravel()
+        self._pattern = CsrPattern(self.dofs, plate.ndofs)
         self.G = material.shear_modulus
         self.K = material.bulk_modulus
         self.field_load = self._field_load()
@@ -122,20 +122,15 @@ class DotModel:
 
     def internal(self, u, with_tangent=True):
         """Internal force f_int(u) and its tangent (csr) or None."""
-        F = self.deformation_gradient(u)
-        if min_jacobian(F) <= 0.0:
+        u_local = np.ascontiguousarray(u[self.dofs].T)
+        f_local, k_local, min_det = element_arrays(self._Bt, u_local, self.dV, self.G, self.K,
+                                                   with_tangent)
+        if min_det <= 0.0:
             raise FloatingPointError("element inverted (det F <= 0)")
-        P, A = stress_and_tangent(F, self.G, self.K, with_tangent)
-        PdV = P * self.dV
-        f_local = np.einsum("cieq,ceq->ie", self.B, PdV)
-        f = np.bincount(self.dofs.ravel(), f_local.ravel(), minlength=self.ndofs)
+        f = np.bincount(self.dofs.T.ravel(), f_local.ravel(), minlength=self.ndofs)
         if not with_tangent:
             return f, None
-        AB = np.einsum("cdeq,djeq->cjeq", A * self.dV, self.B)
-        k_local = np.einsum("cieq,cjeq->ije", self.B, AB)
-        K = sp.coo_matrix((k_local.ravel(), (self._rows, self._cols)),
-                          shape=(self.ndofs, self.ndofs)).tocsr()
-        return f, K
+        return f, self._pattern.matrix(k_local)
 
     def _field_load(self):
         """f with residual contribution -B f: f_i = -int (b_r / mu0) dPhi_z,i/dR dV."""
