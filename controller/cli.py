@@ -135,6 +135,8 @@ def build_parser():
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _add_dot(sub)
     _add_power(sub)
+    from controller import cli_surface
+    cli_surface.register(sub, _Parser)
     return parser
 
 

@@ -44,6 +44,8 @@ class Characterization:
     field_sweep_critical_field_mT: list = field(default_factory=list)
     force_sweep_pressure_kPa: list = field(default_factory=list)
     force_sweep_blocking_force_mN: list = field(default_factory=list)
+    height_sweep_pressure_kPa: list = field(default_factory=list)   # top-face pole rise at dP
+    height_sweep_top_mm: list = field(default_factory=list)
     # curves behind the numbers
     profile_r_mm: list = field(default_factory=list)
     profile_z_mm: list = field(default_factory=list)
@@ -126,9 +128,10 @@ class _Run:
 
 
 def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
-                 pressures_kPa=(), sweep_levels=0, progress=None):
+                 pressures_kPa=(), sweep_levels=0, progress=None, sweep_fractions=()):
     """Characterize one dot. ``pressures_kPa`` adds B_c and F at those dP; ``sweep_levels`` > 0
-    adds sweeps of B_c over dP in (-P_cr, P_cr) and of F over [0, P_cr) with that many levels."""
+    adds sweeps of B_c over dP in (-P_cr, P_cr) and of F over [0, P_cr) with that many levels;
+    ``sweep_fractions`` adds levels at those fractions of the dot's own P_cr."""
     res = Characterization(design.thickness * 1e3, design.prestretch, design.diameter * 1e3,
                            mesh.elements_through_thickness, mesh.elements_along_radius(design))
     run = _Run(res, progress)
@@ -167,8 +170,15 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     if sweep_levels and res.critical_pressure_kPa:
         pcr = res.critical_pressure_kPa
         levels += list(np.round(np.linspace(-0.9, 0.9, sweep_levels) * pcr, 3))
+    if res.critical_pressure_kPa:
+        levels += [pressure_level(s, res.critical_pressure_kPa) for s in sweep_fractions]
     _pressure_levels(run, fab, res, sorted(set(levels)))
     return res
+
+
+def pressure_level(fraction, critical_pressure_kPa):
+    """dP (kPa) at a fraction of P_cr, rounded as the sweeps record it."""
+    return round(float(fraction) * critical_pressure_kPa, 3)
 
 
 def _pressure_levels(run, fab, res, levels_kPa):
@@ -178,6 +188,8 @@ def _pressure_levels(run, fab, res, levels_kPa):
         u = run(f"pressurize {p:g} kPa", pressurize, fab, fab.u_on, p * 1e3)
         if u is None:
             continue
+        res.height_sweep_pressure_kPa.append(p)
+        res.height_sweep_top_mm.append(round(fab.heights(u)[1] * 1e3, 6))
         snap = run(f"critical_field at {p:g} kPa", critical_load, fab, u, "field", p * 1e3)
         if snap is not None:
             res.field_sweep_pressure_kPa.append(p)

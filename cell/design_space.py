@@ -1,0 +1,175 @@
+"""The design space of a dot: which (t, lambda) meet the braille constraints, with and without
+the pneumatic assist, read from a response surface (never from the FE solver).
+
+Constraints (paper section 2, after the World Blind Union and Library of Congress specifications,
+and section 3.2 for the field): dot height 0.4 to 0.9 mm (the top surface's pole rise, what a
+finger feels), blocking force >= 50 mN, critical field <= 500 mT in both directions (the upper
+end of the h-MRE's linear B-H range). The assist (paper section 5.4): suction under the dots while
+erasing (ON -> OFF), overpressure while setting (OFF -> ON) and while reading. The smallest |dP|
+that makes a design work is found on the surface's tables, up to 0.9 P_cr: beyond that the
+surface has no data, and at P_cr the pressure alone would snap the dots.
+"""
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from cell.surface import SurfaceRangeError
+
+HEIGHT_RANGE_MM = (0.4, 0.9)
+MIN_BLOCKING_FORCE_MN = 50.0
+MAX_CRITICAL_FIELD_MT = 500.0
+_SEARCH_POINTS = 181          # fractions of P_cr searched for the smallest assist
+
+
+@dataclass
+class DesignPoint:
+    thickness_mm: float
+    prestretch: float
+    diameter_mm: float
+    status: str                          # done / failed / missing (from the surface)
+    reason: str = ""
+    height_top_mm: float = None
+    critical_pressure_kPa: float = None
+    critical_field_mT: float = None      # the larger of the two directions at dP = 0
+    blocking_force_mN: float = None
+    height_ok: bool = None
+    force_ok: bool = None
+    field_ok: bool = None
+    write_pressure_kPa: float = None     # smallest |dP| for B_c <= 500 mT both ways (None: none)
+    read_pressure_kPa: float = None      # smallest dP >= 0 for F >= 50 mN (None: none)
+
+    @property
+    def feasible(self):
+        return bool(self.height_ok and self.force_ok and self.field_ok)
+
+    @property
+    def feasible_with_assist(self):
+        return bool(self.height_ok and self.write_pressure_kPa is not None
+                    and self.read_pressure_kPa is not None)
+
+    @property
+    def assist_kPa(self):
+        """The smallest |dP| the design needs (the larger of the write and read levels)."""
+        if not self.feasible_with_assist:
+            return None
+        return max(self.write_pressure_kPa, self.read_pressure_kPa)
+
+    def binding(self):
+        """The constraints it fails at dP = 0."""
+        names = (("height", self.height_ok), ("blocking force", self.force_ok),
+                 ("critical field", self.field_ok))
+        return [n for n, ok in names if ok is False]
+
+
+def _smallest_pressure(dot, ok):
+    """Smallest dP = s P_cr (s in [0, 0.9]) with ok(dP), in kPa, or None. Levels the FE could
+    not compute are skipped (the answer is then an upper bound of the true smallest dP)."""
+    for s in np.linspace(0.0, 0.9, _SEARCH_POINTS):
+        try:
+            if ok(s * dot.critical_pressure):
+                return round(s * dot.critical_pressure / 1e3, 2)
+        except SurfaceRangeError:
+            continue
+    return None
+
+
+def assess(surface, record):
+    point = DesignPoint(record["thickness_mm"], record["prestretch"], record["diameter_mm"],
+                        record["status"])
+    if record["status"] != "done":
+        point.reason = (record.get("failures") or ["not computed yet"])[0]
+        return point
+    dot = surface.dot(point.thickness_mm, point.prestretch, point.diameter_mm)
+    b_max = MAX_CRITICAL_FIELD_MT * 1e-3
+    lo, hi = HEIGHT_RANGE_MM
+    point.height_top_mm = round(dot.height * 1e3, 4)
+    point.critical_pressure_kPa = round(dot.critical_pressure / 1e3, 2)
+    point.critical_field_mT = round(max(dot.critical_field(0.0, d)
+                                        for d in ("on_to_off", "off_to_on")) * 1e3, 1)
+    point.blocking_force_mN = round(dot.blocking_force(0.0) * 1e3, 2)
+    point.height_ok = lo <= point.height_top_mm <= hi
+    point.force_ok = point.blocking_force_mN >= MIN_BLOCKING_FORCE_MN
+    point.field_ok = point.critical_field_mT <= MAX_CRITICAL_FIELD_MT
+    point.write_pressure_kPa = _smallest_pressure(
+        dot, lambda p: max(dot.critical_field(-p, "on_to_off"),
+                           dot.critical_field(p, "off_to_on")) <= b_max)
+    point.read_pressure_kPa = _smallest_pressure(
+        dot, lambda p: dot.blocking_force(p) >= MIN_BLOCKING_FORCE_MN * 1e-3)
+    return point
+
+
+@dataclass
+class DesignSpace:
+    points: list
+    surface_path: str
+
+    def axis(self, name):
+        return sorted({getattr(p, name) for p in self.points})
+
+    def at(self, thickness_mm, prestretch, diameter_mm=None):
+        for p in self.points:
+            if (np.isclose(p.thickness_mm, thickness_mm) and np.isclose(p.prestretch, prestretch)
+                    and (diameter_mm is None or np.isclose(p.diameter_mm, diameter_mm))):
+                return p
+        raise KeyError((thickness_mm, prestretch, diameter_mm))
+
+    def to_dict(self):
+        rows = []
+        for p in self.points:
+            row = asdict(p)
+            row.update(feasible=p.feasible, feasible_with_assist=p.feasible_with_assist,
+                       assist_kPa=p.assist_kPa)
+            rows.append(row)
+        return {"surface": self.surface_path, "constraints": {
+            "height_top_mm": list(HEIGHT_RANGE_MM), "min_blocking_force_mN": MIN_BLOCKING_FORCE_MN,
+            "max_critical_field_mT": MAX_CRITICAL_FIELD_MT}, "designs": rows}
+
+
+def design_space(surface):
+    return DesignSpace([assess(surface, r) for r in surface.records], str(surface.path))
+
+
+def _symbol(p):
+    if p.status == "missing":
+        return "?"
+    if p.status == "failed":
+        return "x"
+    if p.feasible:
+        return "#"
+    return "+" if p.feasible_with_assist else "."
+
+
+def _map(space, diameter, cell):
+    lams = space.axis("prestretch")
+    head = "  t (mm) \\ lambda " + "".join(f"{lam:>8g}" for lam in lams)
+    lines = [head]
+    for t in space.axis("thickness_mm"):
+        cells = "".join(f"{cell(space.at(t, lam, diameter)):>8}" for lam in lams)
+        lines.append(f"  {t:>16g} {cells}")
+    return lines
+
+
+def design_report(space):
+    lines = [f"design space from {space.surface_path}",
+             f"constraints: height {HEIGHT_RANGE_MM[0]:g} to {HEIGHT_RANGE_MM[1]:g} mm (top "
+             f"surface), F >= {MIN_BLOCKING_FORCE_MN:g} mN, B_c <= {MAX_CRITICAL_FIELD_MT:g} mT "
+             "both ways"]
+    for d in space.axis("diameter_mm"):
+        pts = [p for p in space.points if np.isclose(p.diameter_mm, d)]
+        lines += ["", f"D = {d:g} mm: # feasible at dP = 0, + feasible with pneumatic assist, "
+                  ". infeasible, x FE failed or no bistable dot, ? not computed"]
+        lines += _map(space, d, _symbol)
+        lines += ["", "smallest |dP| (kPa) that makes each design work (suction to erase, "
+                  "overpressure to set and read); 0 = works without; - = no |dP| < 0.9 P_cr does"]
+        lines += _map(space, d, lambda p: "" if p.status != "done" else
+                      ("-" if p.assist_kPa is None else f"{p.assist_kPa:.1f}"))
+        done = [p for p in pts if p.status == "done"]
+        lines += ["", f"feasible at dP = 0: {sum(p.feasible for p in done)} of {len(done)} "
+                  f"computed designs; with assist: {sum(p.feasible_with_assist for p in done)}"]
+        for name in ("height", "blocking force", "critical field"):
+            n = sum(name in p.binding() for p in done)
+            lines.append(f"  fail {name} at dP = 0: {n}")
+        failed = [p for p in pts if p.status == "failed"]
+        if failed:
+            lines.append(f"  FE failed or not bistable: {len(failed)} (see surface info)")
+    return "\n".join(lines)

@@ -1,0 +1,152 @@
+"""The response-surface file: data, not code.
+
+One JSON document (no pickle)::
+
+    {"schema": "braille-sim/response-surface/1",
+     "sha256": "<hex digest of the canonical payload>",
+     "payload": {"made_by": {...}, "units": {...}, "grid": {...}, "material": {...},
+                 "mesh": {...}, "notes": [...], "designs": [...]}}
+
+The payload carries its grid, the units of every quantity, the material and mesh that made it,
+the package version and the command line that rebuilds it. ``designs`` lists every grid point in
+grid order with a ``status``: ``done``, ``failed`` (with the FE's reasons) or ``missing`` (not yet
+computed: a build in progress or interrupted). The checksum is over the payload serialized with
+sorted keys and no whitespace, so a file edited or truncated by hand is refused on loading.
+Files are replaced atomically: an interrupted write leaves the previous file whole.
+"""
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+SCHEMA = "braille-sim/response-surface/1"
+STATUSES = ("done", "failed", "missing")
+
+# units of every per-design quantity (the names carry them too)
+UNITS = {
+    "thickness_mm": "mm", "prestretch": "1", "diameter_mm": "mm",
+    "height_mid_mm": "mm", "height_top_mm": "mm", "critical_pressure_kPa": "kPa",
+    "pressure_fraction": "1 (dP / P_cr of the design)",
+    "height_top_vs_pressure_mm": "mm", "critical_field_on_to_off_mT": "mT",
+    "critical_field_off_to_on_mT": "mT", "blocking_force_mN": "mN",
+    "indentation_travel_mm": "mm", "indentation_force_mN": "mN",
+    "pole_stretch_min_on": "1", "pole_stretch_min_writing": "1",
+}
+
+
+class SurfaceFileError(ValueError):
+    """A surface file that cannot be used; the message is one line naming the problem."""
+
+
+@dataclass(frozen=True)
+class SurfaceGrid:
+    """The designs of a surface: every (D, t, lambda) combination, and the pressure levels at
+    which each is characterized, as fractions of its own critical pressure."""
+    thickness_mm: tuple
+    prestretch: tuple
+    diameter_mm: tuple = (1.45,)
+    pressure_levels: int = 5
+
+    def __post_init__(self):
+        for name in ("thickness_mm", "prestretch", "diameter_mm"):
+            values = tuple(round(float(v), 6) for v in getattr(self, name))
+            if not values or any(v <= 0 for v in values) or len(set(values)) != len(values):
+                raise ValueError(f"grid {name} must be distinct positive numbers, got {values}")
+            object.__setattr__(self, name, tuple(sorted(values)))
+        n = self.pressure_levels
+        if not (isinstance(n, int) and n >= 3 and n % 2 == 1):
+            # odd, so dP = 0 is a level and the levels are symmetric (the mirror relation)
+            raise ValueError(f"pressure_levels must be an odd integer >= 3, got {n!r}")
+
+    @property
+    def pressure_fraction(self):
+        """dP / P_cr at each level: symmetric in (-P_cr, P_cr), 0.9 P_cr at the ends."""
+        return tuple(round(float(s), 6) for s in np.linspace(-0.9, 0.9, self.pressure_levels))
+
+    def points(self):
+        """Every design as (thickness_mm, prestretch, diameter_mm), in grid order."""
+        return [(t, lam, d) for d in self.diameter_mm for t in self.thickness_mm
+                for lam in self.prestretch]
+
+    def to_dict(self):
+        return {"thickness_mm": list(self.thickness_mm), "prestretch": list(self.prestretch),
+                "diameter_mm": list(self.diameter_mm), "pressure_levels": self.pressure_levels,
+                "pressure_fraction": list(self.pressure_fraction)}
+
+    @classmethod
+    def from_dict(cls, d):
+        return cls(tuple(d["thickness_mm"]), tuple(d["prestretch"]), tuple(d["diameter_mm"]),
+                   int(d["pressure_levels"]))
+
+
+def design_key(thickness_mm, prestretch, diameter_mm):
+    return (round(float(thickness_mm), 6), round(float(prestretch), 6), round(float(diameter_mm), 6))
+
+
+def missing_record(point):
+    t, lam, d = point
+    return {"thickness_mm": t, "prestretch": lam, "diameter_mm": d, "status": "missing"}
+
+
+def _canonical(payload):
+    return json.dumps(payload, sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def checksum(payload):
+    return hashlib.sha256(_canonical(payload).encode()).hexdigest()
+
+
+def write_surface(path, payload):
+    """Write atomically: a temporary file beside the target, flushed, then renamed over it."""
+    path = Path(path)
+    text = json.dumps({"schema": SCHEMA, "sha256": checksum(payload), "payload": payload},
+                      sort_keys=True, separators=(",", ":"), allow_nan=False)
+    tmp = path.with_name(path.name + ".partial")
+    with open(tmp, "w") as fh:
+        fh.write(text + "\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def read_surface(path):
+    """The verified payload of a surface file, or SurfaceFileError saying what is wrong."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise SurfaceFileError(f"{path}: no such surface file") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise SurfaceFileError(f"{path}: cannot read ({err})") from None
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise SurfaceFileError(f"{path}: not a response surface (not valid JSON: {err.msg} at "
+                               f"line {err.lineno}; truncated or corrupted?)") from None
+    if not isinstance(doc, dict) or doc.get("schema") != SCHEMA:
+        found = doc.get("schema") if isinstance(doc, dict) else type(doc).__name__
+        raise SurfaceFileError(f"{path}: not a braille-sim response surface (schema {found!r}, "
+                               f"expected {SCHEMA!r})")
+    payload = doc.get("payload")
+    if not isinstance(payload, dict) or doc.get("sha256") != checksum(payload):
+        raise SurfaceFileError(f"{path}: checksum mismatch: the file was changed or corrupted "
+                               "after it was written; rebuild it with the command it records")
+    _check_structure(path, payload)
+    return payload
+
+
+def _check_structure(path, payload):
+    try:
+        grid = SurfaceGrid.from_dict(payload["grid"])
+        designs = payload["designs"]
+        keys = [design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]) for r in designs]
+        statuses = {r["status"] for r in designs}
+    except (KeyError, TypeError, ValueError) as err:
+        raise SurfaceFileError(f"{path}: malformed surface payload ({err})") from None
+    if keys != [design_key(*p) for p in grid.points()]:
+        raise SurfaceFileError(f"{path}: its designs do not match its grid")
+    if not statuses <= set(STATUSES):
+        raise SurfaceFileError(f"{path}: unknown design status {sorted(statuses - set(STATUSES))}")

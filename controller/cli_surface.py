@@ -1,0 +1,138 @@
+"""``braille-sim surface build|info`` and ``braille-sim design``: response surfaces and the
+design space of a dot."""
+import argparse
+import json
+import sys
+
+import numpy as np
+import yaml
+
+from controller.config import ConfigError, load_config
+
+# the paper's design grid (section 5.3 and Figures 3-4): t = 0.025 to 0.325 mm by 0.025,
+# lambda = 0.05 to 0.2 by 0.025, D = 1.45 mm
+DEFAULT_GRID = {
+    "thickness_mm": tuple(np.round(np.arange(0.025, 0.32501, 0.025), 6)),
+    "prestretch": tuple(np.round(np.arange(0.05, 0.20001, 0.025), 6)),
+    "diameter_mm": (1.45,),
+    "pressure_levels": 5,
+}
+GRID_KEYS = tuple(DEFAULT_GRID)
+
+
+def value_list(name):
+    """'0.1,0.2' or a range 'start:stop:step' (stop included) into a tuple of floats."""
+    def parse(text):
+        try:
+            if ":" in text:
+                start, stop, step = (float(x) for x in text.split(":"))
+                if step <= 0 or stop < start:
+                    raise ValueError
+                return tuple(np.round(np.arange(start, stop + step / 2, step), 6))
+            return tuple(float(x) for x in text.split(",") if x.strip())
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{name} takes numbers 'a,b,c' or a range 'start:stop:step', got {text!r}") from None
+    return parse
+
+
+def load_grid(path):
+    """A grid YAML file: any of thickness_mm, prestretch, diameter_mm (lists) and pressure_levels."""
+    import difflib
+    try:
+        with open(path) as fh:
+            data = yaml.safe_load(fh) or {}
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path}: not valid YAML ({str(err).splitlines()[0]})") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a grid file is a mapping of {', '.join(GRID_KEYS)}")
+    for key in data:
+        if key not in GRID_KEYS:
+            close = difflib.get_close_matches(str(key), GRID_KEYS, n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise ConfigError(f"{path}: unknown grid key '{key}'{hint}")
+    return {k: (tuple(v) if isinstance(v, list) else v) for k, v in data.items()}
+
+
+def register(sub, parser_class):
+    surface = sub.add_parser("surface", help="build or inspect a dot response surface")
+    ssub = surface.add_subparsers(dest="surface_command", required=True, parser_class=parser_class)
+    b = ssub.add_parser("build", help="characterize a grid of designs into a surface file "
+                        "(parallel, resumable)")
+    b.add_argument("--out", metavar="FILE", default="surface.json",
+                   help="surface file to write; an existing one of the same grid is resumed")
+    b.add_argument("--grid", metavar="YAML", help="grid file (keys: " + ", ".join(GRID_KEYS) + ")")
+    b.add_argument("--thickness-mm", type=value_list("--thickness-mm"))
+    b.add_argument("--prestretch", type=value_list("--prestretch"))
+    b.add_argument("--diameter-mm", type=value_list("--diameter-mm"))
+    b.add_argument("--pressure-levels", type=int, metavar="N",
+                   help="odd number of dP levels over (-0.9, 0.9) P_cr (default 5)")
+    b.add_argument("--config", metavar="FILE", help="device configuration for material and "
+                   "mesh (YAML); default: shipped")
+    b.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
+    b.add_argument("--dask", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
+    b.set_defaults(run=run_build)
+    i = ssub.add_parser("info", help="print what a surface file holds")
+    i.add_argument("file", nargs="?", help="surface file (default: the shipped one)")
+    i.add_argument("--json", action="store_true", help="print one JSON object")
+    i.set_defaults(run=run_info)
+    d = sub.add_parser("design", help="the feasible design region of a dot, with and without "
+                       "pneumatic assist (from a response surface)")
+    d.add_argument("--surface", metavar="FILE", help="surface file (default: the shipped one)")
+    d.add_argument("--plot", metavar="DIR", help="write the design-space figures (PNG) into DIR")
+    d.add_argument("--json", action="store_true", help="print one JSON object")
+    d.set_defaults(run=run_design)
+
+
+def _grid_from_args(args):
+    grid = dict(DEFAULT_GRID)
+    if args.grid:
+        grid.update(load_grid(args.grid))
+    for key in GRID_KEYS:
+        value = getattr(args, key)
+        if value is not None:
+            grid[key] = value
+    return grid
+
+
+def run_build(args):
+    from cell.surface_file import SurfaceGrid
+    from dotfe.surface_build import build_command, build_surface, stderr_progress
+    if args.workers < 1:
+        raise ValueError("--workers must be at least 1")
+    grid = SurfaceGrid(**_grid_from_args(args))
+    cfg = load_config(args.config)
+    computed = 0
+    try:
+        computed = build_surface(args.out, grid, cfg.material, cfg.mesh, workers=args.workers,
+                                 dask_address=args.dask, command=build_command(grid, args.config),
+                                 progress=stderr_progress)
+    except KeyboardInterrupt:
+        print(f"braille-sim: interrupted; every finished design is saved in {args.out}: rerun "
+              "the same command to compute the rest", file=sys.stderr)
+        return 130
+    print(f"{args.out}: {computed} designs computed")
+    return run_info(argparse.Namespace(file=args.out, json=False))
+
+
+def run_info(args):
+    from cell.surface import ResponseSurface
+    surface = ResponseSurface.load(args.file)
+    summary = surface.summary()
+    if args.json:
+        print(json.dumps(summary))
+        return 0
+    print(surface.describe())
+    return 0
+
+
+def run_design(args):
+    from cell.design_space import design_report, design_space
+    from cell.surface import ResponseSurface
+    space = design_space(ResponseSurface.load(args.surface))
+    if args.plot:
+        from cell.design_plots import plot_design_space
+        for path in plot_design_space(space, args.plot):
+            print(f"wrote {path}", file=sys.stderr)
+    print(json.dumps(space.to_dict()) if args.json else design_report(space))
+    return 0

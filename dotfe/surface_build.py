@@ -1,0 +1,213 @@
+"""Build a response surface: characterize every design of a grid, in parallel, resumably.
+
+Each design is one ``characterize`` run (fabrication, P_cr, B_c both ways, F, the indentation
+curve) plus its pressure dependence at fixed fractions of its own P_cr. Designs run on a local
+process pool (``workers``) or on an existing Dask cluster (``dask_address``); no cluster code of
+our own. The file is rewritten atomically after every finished design, so an interrupted build,
+rerun with the same grid and configuration, computes only what is missing.
+
+The OFF -> ON critical field under pressure comes from the mirror relation
+B_c^{OFF->ON}(dP) = B_c^{ON->OFF}(-dP): the OFF state is the mirror image of the ON state and a
+pressure under the plate acts on the dimple as the same pressure above it acts on the bump. It is
+exact but for the top and bottom faces' areas (0.5 % apart in tests/test_validation.py); at
+dP = 0 both directions are computed.
+"""
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from importlib import metadata
+from pathlib import Path
+
+from cell.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key,
+                               missing_record, read_surface, write_surface)
+from controller.config import section_to_mapping
+from dotfe.characterize import characterize, pressure_level
+from dotfe.design import DotDesign
+
+NOTES = [
+    "critical_field_off_to_on_mT at dP != 0 is critical_field_on_to_off_mT at -dP (mirror "
+    "relation; exact but for the top/bottom face areas, 0.5 % in tests); at dP = 0 it is computed",
+    "height_top_mm is the top-surface rise of the pole, what a finger feels",
+    "blocking_force_mN is null at dP < 0 (the read phase uses overpressure)",
+]
+
+
+def package_version():
+    try:
+        return metadata.version("braille-sim")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"
+
+
+def design_record(point, material, mesh, fractions):
+    """The surface's record of one design (plain JSON data), never an exception for FE trouble."""
+    t_mm, lam, d_mm = point
+    record = {"thickness_mm": t_mm, "prestretch": lam, "diameter_mm": d_mm}
+    try:
+        design = DotDesign(thickness=t_mm * 1e-3, prestretch=lam, diameter=d_mm * 1e-3)
+        res = characterize(design, material, mesh, sweep_fractions=fractions)
+    except (ValueError, ArithmeticError, RuntimeError) as err:
+        return {**record, "status": "failed", "failures": [f"fabrication: {err}"]}
+    core = (res.height_top_mm, res.critical_pressure_kPa, res.critical_field_mT,
+            res.critical_field_off_to_on_mT, res.blocking_force_mN)
+    # done: every dP = 0 value exists; a failed pressure level leaves a null and its reason
+    record.update(status="done" if None not in core else "failed", failures=list(res.failures),
+                  height_mid_mm=res.height_mid_mm, height_top_mm=res.height_top_mm,
+                  critical_pressure_kPa=res.critical_pressure_kPa,
+                  pole_stretch_min_on=res.pole_stretch_min_on,
+                  pole_stretch_min_writing=res.pole_stretch_min_writing,
+                  indentation_travel_mm=res.indentation_travel_mm,
+                  indentation_force_mN=res.indentation_force_mN)
+    record.update(_pressure_arrays(res, fractions))
+    return record
+
+
+def _pressure_arrays(res, fractions):
+    """Values at each pressure fraction (None where not computed or failed)."""
+    pcr = res.critical_pressure_kPa
+    def at(pressures, values, zero_value):
+        table = dict(zip(pressures, values))
+        out = []
+        for s in fractions:
+            if s == 0:
+                out.append(zero_value)
+            else:
+                out.append(table.get(pressure_level(s, pcr)) if pcr else None)
+        return out
+    b_down = at(res.field_sweep_pressure_kPa, res.field_sweep_critical_field_mT,
+                res.critical_field_mT)
+    b_up = list(reversed(b_down))
+    b_up[len(b_up) // 2] = res.critical_field_off_to_on_mT
+    force = at(res.force_sweep_pressure_kPa, res.force_sweep_blocking_force_mN,
+               res.blocking_force_mN)
+    force = [f if s >= 0 else None for s, f in zip(fractions, force)]
+    return {"height_top_vs_pressure_mm": at(res.height_sweep_pressure_kPa,
+                                            res.height_sweep_top_mm, res.height_top_mm),
+            "critical_field_on_to_off_mT": b_down, "critical_field_off_to_on_mT": b_up,
+            "blocking_force_mN": force}
+
+
+def build_command(grid, config_path=None):
+    """The command line that rebuilds a surface (options that define it only)."""
+    def values(xs):
+        return ",".join(f"{x:g}" for x in xs)
+    cmd = (f"braille-sim surface build --thickness-mm {values(grid.thickness_mm)} "
+           f"--prestretch {values(grid.prestretch)} --diameter-mm {values(grid.diameter_mm)} "
+           f"--pressure-levels {grid.pressure_levels}")
+    return cmd + (f" --config {config_path}" if config_path else "")
+
+
+def new_payload(grid, material, mesh, command):
+    return {"made_by": {"package": "braille-sim", "version": package_version(),
+                        "command": command},
+            "units": UNITS, "grid": grid.to_dict(),
+            "material": section_to_mapping(material), "mesh": section_to_mapping(mesh),
+            "notes": NOTES, "designs": [missing_record(p) for p in grid.points()]}
+
+
+def _resume(path, fresh):
+    """The payload to continue: the file's, if it was made for the same surface."""
+    if not Path(path).exists():
+        return fresh
+    old = read_surface(path)
+    for key in ("grid", "material", "mesh"):
+        if old[key] != fresh[key]:
+            raise SurfaceFileError(f"{path} holds a surface of another {key}; give another "
+                                   "--out (the file was left as it is)")
+    return old
+
+
+def _order(points):
+    """Thick plates first: they are cheap and hold the feasible region; thin ones take longest."""
+    return sorted(points, key=lambda p: (-p[0], p[1], p[2]))
+
+
+class _Engine:
+    """A local process pool, one process (workers = 1), or a Dask client: submit and collect."""
+
+    def __init__(self, workers=1, dask_address=None):
+        self.client = self.pool = None
+        if dask_address:
+            try:
+                from distributed import Client
+            except ImportError:
+                raise RuntimeError("--dask needs Dask distributed: pip install "
+                                   "'braille-sim[dask]'") from None
+            self.client = Client(dask_address, timeout="20s")
+        elif workers > 1:
+            self.pool = ProcessPoolExecutor(max_workers=workers)
+
+    def run(self, fn, jobs):
+        """Yield fn(*job) results as they finish, in whatever order they finish."""
+        if self.client is not None:
+            from distributed import as_completed as dask_completed
+            futures = [self.client.submit(fn, *job, pure=False) for job in jobs]
+            for fut in dask_completed(futures):
+                yield fut.result()
+        elif self.pool is not None:
+            futures = [self.pool.submit(fn, *job) for job in jobs]
+            for fut in as_completed(futures):
+                yield fut.result()
+        else:
+            for job in jobs:
+                yield fn(*job)
+
+    def close(self):
+        if self.pool is not None:
+            self.pool.shutdown(wait=False, cancel_futures=True)
+        if self.client is not None:
+            self.client.close()
+
+
+def build_surface(path, grid, material, mesh, workers=1, dask_address=None, command=None,
+                  progress=None, on_saved=None):
+    """Compute every missing design of ``grid`` into the surface file ``path``.
+
+    Returns the number of designs computed in this call. ``on_saved(record)`` runs after each
+    design is written (the tests interrupt a build there).
+    """
+    grid = grid if isinstance(grid, SurfaceGrid) else SurfaceGrid(**grid)
+    payload = _resume(path, new_payload(grid, material, mesh, command or build_command(grid)))
+    index = {design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]): i
+             for i, r in enumerate(payload["designs"])}
+    todo = _order([p for p in grid.points()
+                   if payload["designs"][index[design_key(*p)]]["status"] == "missing"])
+    say = progress or (lambda text: None)
+    total, done0 = len(index), len(index) - len(todo)
+    say(f"{path}: {total} designs, {done0} already computed, {len(todo)} to go")
+    if not todo:
+        write_surface(path, payload)
+        return 0
+    fractions = grid.pressure_fraction
+    engine, t0, failed = _Engine(workers, dask_address), time.perf_counter(), 0
+    try:
+        jobs = [(p, material, mesh, fractions) for p in todo]
+        for n, record in enumerate(engine.run(design_record, jobs), start=1):
+            payload["designs"][index[design_key(record["thickness_mm"], record["prestretch"],
+                                                record["diameter_mm"])]] = record
+            write_surface(path, payload)
+            failed += record["status"] == "failed"
+            say(_progress_line(record, done0 + n, total, failed, time.perf_counter() - t0,
+                               n, len(todo)))
+            if on_saved is not None:
+                on_saved(record)
+    finally:
+        engine.close()
+    return len(todo)
+
+
+def _progress_line(record, done, total, failed, elapsed, n, todo):
+    left = elapsed / n * (todo - n)
+    status = record["status"] if record["status"] == "done" else \
+        f"FAILED ({record['failures'][0][:80]})"
+    return (f"[{done}/{total}] t = {record['thickness_mm']:g} mm, lambda = "
+            f"{record['prestretch']:g}, D = {record['diameter_mm']:g} mm: {status}; "
+            f"{failed} failed, {_minutes(elapsed)} elapsed, ~{_minutes(left)} left")
+
+
+def _minutes(seconds):
+    return f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} min"
+
+
+def stderr_progress(text):
+    print(f"  ... {text}", file=sys.stderr, flush=True)

@@ -1,0 +1,78 @@
+"""Reading a response surface: interpolation rules, exact end points, clear range errors."""
+import numpy as np
+import pytest
+
+from cell.surface import SurfaceRangeError
+
+
+@pytest.fixture(scope="module")
+def small(small_surface):
+    return small_surface
+
+
+def test_grid_point_returns_the_record(small):
+    rec = small.record(0.3, 0.15)
+    dot = small.dot(0.3, 0.15)
+    assert dot.height == pytest.approx(rec["height_top_mm"] * 1e-3, rel=1e-12)
+    assert dot.critical_pressure == pytest.approx(rec["critical_pressure_kPa"] * 1e3, rel=1e-12)
+    s, pcr = small.fractions, dot.critical_pressure
+    for k, frac in enumerate(s):
+        want = rec["critical_field_on_to_off_mT"][k] * 1e-3
+        assert dot.critical_field(frac * pcr, "on_to_off") == pytest.approx(want, rel=1e-12)
+
+
+def test_midpoint_is_the_mean_of_its_neighbours(small):
+    # multilinear: halfway in t at a grid lambda is the mean of the two designs (at equal dP/P_cr)
+    a, b, m = small.dot(0.2, 0.15), small.dot(0.3, 0.15), small.dot(0.25, 0.15)
+    assert m.height == pytest.approx((a.height + b.height) / 2, rel=1e-12)
+    assert m.blocking_force(0.0) == pytest.approx((a.blocking_force(0) + b.blocking_force(0)) / 2)
+
+
+def test_pressure_alone_snaps_at_the_critical_pressure(small):
+    dot = small.dot(0.22, 0.16)
+    pcr = dot.critical_pressure
+    assert dot.critical_field(-pcr, "on_to_off") == 0.0
+    assert dot.critical_field(pcr, "off_to_on") == 0.0
+    # between the last table level (-0.9 P_cr) and -P_cr the field falls linearly to zero
+    b90 = dot.critical_field(-0.9 * pcr, "on_to_off")
+    assert dot.critical_field(-0.95 * pcr, "on_to_off") == pytest.approx(b90 / 2, rel=1e-9)
+
+
+def test_mirror_relation_between_directions(small):
+    # B_c(OFF -> ON, dP) = B_c(ON -> OFF, -dP): stored that way, and exact at dP = 0 from the FE
+    dot = small.dot(0.23, 0.17)
+    for p in (-30e3, -5e3, 0.0, 12e3):
+        assert dot.critical_field(p, "off_to_on") == pytest.approx(
+            dot.critical_field(-p, "on_to_off"), rel=1e-6)
+
+
+def test_suction_lowers_and_overpressure_raises_the_erase_field(small):
+    dot = small.dot(0.2, 0.15)
+    fields = [dot.critical_field(s * dot.critical_pressure) for s in (-0.6, -0.3, 0.0, 0.3, 0.6)]
+    assert np.all(np.diff(fields) > 0)
+    forces = [dot.blocking_force(s * dot.critical_pressure) for s in (0.0, 0.45, 0.9)]
+    assert np.all(np.diff(forces) > 0)
+
+
+@pytest.mark.parametrize("query, message", [
+    (dict(thickness_mm=0.35, prestretch=0.15), "thickness_mm = 0.35 is outside"),
+    (dict(thickness_mm=0.2, prestretch=0.1), "prestretch = 0.1 is outside"),
+    (dict(thickness_mm=0.2, prestretch=0.15, diameter_mm=1.5), "diameter_mm = 1.5 is outside"),
+])
+def test_outside_the_grid_is_a_clear_error(small, query, message):
+    with pytest.raises(SurfaceRangeError, match=message):
+        small.dot(**query)
+
+
+def test_pressure_outside_the_tables_is_a_clear_error(small):
+    dot = small.dot(0.2, 0.15)
+    with pytest.raises(SurfaceRangeError, match="outside the surface's pressure range"):
+        dot.blocking_force(-1e3)
+    with pytest.raises(SurfaceRangeError, match="outside the surface's pressure range"):
+        dot.critical_field(0.95 * dot.critical_pressure, "on_to_off")
+
+
+def test_force_indentation_curve_peaks_at_the_blocking_force(small):
+    dot = small.dot(0.2, 0.15)
+    assert dot.indentation_travel[0] == 0.0 and np.all(np.diff(dot.indentation_travel) > 0)
+    assert dot.indentation_force.max() == pytest.approx(dot.blocking_force(0.0), rel=0.02)
