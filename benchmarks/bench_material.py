@@ -1,9 +1,13 @@
-"""What numba buys in the material kernel: P and A at every quadrature point, numba against the
-same formulas vectorized in plain numpy, and the share of one assembly the kernel takes.
+"""What numba buys: the material kernel (P and A at every quadrature point) against the same
+formulas in plain numpy, and the fused element loop (``dotfe.assembly``) against the einsum
+assembly it replaced, on the default dot and on a thin one (t = 0.05 mm, 4x the dofs).
 
     .venv/bin/python benchmarks/bench_material.py
 """
+import dataclasses
 import time
+
+import scipy.sparse as sp
 
 import numpy as np
 
@@ -42,8 +46,38 @@ def _time(fn, *args, repeat=20):
     return (time.perf_counter() - t0) / repeat
 
 
+def einsum_internal(model, u):
+    """Reference: the numpy assembly the fused loop replaced (einsum contractions, COO -> CSR)."""
+    F = model.deformation_gradient(u)
+    P, A = stress_and_tangent(F, model.G, model.K)
+    f_local = np.einsum("cieq,ceq->ie", model.B, P * model.dV)
+    f = np.bincount(model.dofs.ravel(), f_local.ravel(), minlength=model.ndofs)
+    AB = np.einsum("cdeq,djeq->cjeq", A * model.dV, model.B)
+    k_local = np.einsum("cieq,cjeq->ije", model.B, AB)
+    nb = model.B.shape[1]
+    rows = np.repeat(model.dofs[:, None, :], nb, axis=1).ravel()
+    cols = np.repeat(model.dofs[None, :, :], nb, axis=0).ravel()
+    return f, sp.coo_matrix((k_local.ravel(), (rows, cols)), shape=(model.ndofs,) * 2).tocsr()
+
+
+def assembly(cfg, design):
+    fab = fabricate(design, cfg.material, cfg.mesh)
+    model, u = fab.model, fab.u_on
+    f0, K0 = einsum_internal(model, u)
+    f1, K1 = model.internal(u)
+    assert np.allclose(f0, f1, atol=1e-12 * abs(f0).max())
+    assert abs(K0 - K1).max() <= 1e-12 * abs(K0).max()
+    t_einsum, t_fused = _time(einsum_internal, model, u), _time(model.internal, u)
+    print(f"  t = {design.thickness * 1e3:g} mm ({model.ndofs} dofs): einsum assembly "
+          f"{t_einsum * 1e3:6.2f} ms, fused numba {t_fused * 1e3:6.2f} ms "
+          f"({t_einsum / t_fused:.1f}x faster)")
+
+
 def main():
     cfg = load_config()
+    print("internal force and tangent, one assembly:")
+    for t in (cfg.dot.thickness, 0.05e-3):
+        assembly(cfg, dataclasses.replace(cfg.dot, thickness=t))
     fab = fabricate(cfg.dot, cfg.material, cfg.mesh)
     model, u = fab.model, fab.u_on
     F = model.deformation_gradient(u)

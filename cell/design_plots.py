@@ -3,7 +3,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cell.design_space import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
+from cell.design_space import MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
 
 _PRESSURE_THICKNESS_MM = (0.1, 0.15, 0.2, 0.25, 0.3)   # curves of Figure 4a-b
 _PRESSURE_PRESTRETCH = 0.15                              # the paper's Figure 4 pre-stretch
@@ -25,7 +25,7 @@ def _series(space, prestretch, name):
 def figure_against_thickness(space, plt):
     """Fig. 3a-c: h, B_c and F against t, one curve per lambda, the spec limits dashed."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    panels = (("height_top_mm", "top-surface height h (mm)", HEIGHT_RANGE_MM),
+    panels = (("height_top_mm", "top-surface height h (mm)", space.height_range_mm),
               ("critical_field_mT", "critical field B_c (mT)", (MAX_CRITICAL_FIELD_MT,)),
               ("blocking_force_mN", "blocking force F (mN)", (MIN_BLOCKING_FORCE_MN,)))
     for ax, (name, label, limits) in zip(axes, panels):

@@ -1,23 +1,20 @@
 """The design space of a dot: which (t, lambda) meet the braille constraints, with and without
 the pneumatic assist, read from a response surface (never from the FE solver).
 
-Constraints (paper section 2, after the World Blind Union and Library of Congress specifications,
-and section 3.2 for the field): dot height 0.4 to 0.9 mm (the top surface's pole rise, what a
-finger feels), blocking force >= 50 mN, critical field <= 500 mT in both directions (the upper
-end of the h-MRE's linear B-H range). The assist (paper section 5.4): suction under the dots while
-erasing (ON -> OFF), overpressure while setting (OFF -> ON) and while reading. The smallest |dP|
-that makes a design work is found on the surface's tables, up to 0.9 P_cr: beyond that the
-surface has no data, and at P_cr the pressure alone would snap the dots.
+Constraints (``cell.spec``, cited there): dot height 0.4 to 0.9 mm (the top surface's pole
+rise, what a finger feels), blocking force >= 50 mN, critical field <= 500 mT in both
+directions. The assist (paper section 3.3, "Design improvement using a pneumatic system"):
+suction under the dots while erasing (ON -> OFF), overpressure while setting (OFF -> ON) and
+while reading. The smallest |dP| that makes a design work is found on the surface's tables, up
+to 0.9 P_cr: beyond that the surface has no data, and at P_cr the pressure alone snaps the dots.
 """
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from cell.spec import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
 from cell.surface import SurfaceRangeError
 
-HEIGHT_RANGE_MM = (0.4, 0.9)
-MIN_BLOCKING_FORCE_MN = 50.0
-MAX_CRITICAL_FIELD_MT = 500.0
 _SEARCH_POINTS = 181          # fractions of P_cr searched for the smallest assist
 
 
@@ -73,7 +70,7 @@ def _smallest_pressure(dot, ok):
     return None
 
 
-def assess(surface, record):
+def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM):
     point = DesignPoint(record["thickness_mm"], record["prestretch"], record["diameter_mm"],
                         record["status"])
     if record["status"] != "done":
@@ -81,7 +78,7 @@ def assess(surface, record):
         return point
     dot = surface.dot(point.thickness_mm, point.prestretch, point.diameter_mm)
     b_max = MAX_CRITICAL_FIELD_MT * 1e-3
-    lo, hi = HEIGHT_RANGE_MM
+    lo, hi = height_range_mm
     point.height_top_mm = round(dot.height * 1e3, 4)
     point.critical_pressure_kPa = round(dot.critical_pressure / 1e3, 2)
     point.critical_field_mT = round(max(dot.critical_field(0.0, d)
@@ -102,6 +99,7 @@ def assess(surface, record):
 class DesignSpace:
     points: list
     surface_path: str
+    height_range_mm: tuple = HEIGHT_RANGE_MM
 
     def axis(self, name):
         return sorted({getattr(p, name) for p in self.points})
@@ -121,12 +119,18 @@ class DesignSpace:
                        assist_kPa=p.assist_kPa)
             rows.append(row)
         return {"surface": self.surface_path, "constraints": {
-            "height_top_mm": list(HEIGHT_RANGE_MM), "min_blocking_force_mN": MIN_BLOCKING_FORCE_MN,
+            "height_top_mm": list(self.height_range_mm), "min_blocking_force_mN": MIN_BLOCKING_FORCE_MN,
             "max_critical_field_mT": MAX_CRITICAL_FIELD_MT}, "designs": rows}
 
 
-def design_space(surface):
-    return DesignSpace([assess(surface, r) for r in surface.records], str(surface.path))
+def design_space(surface, height_range_mm=HEIGHT_RANGE_MM):
+    """Every grid design assessed; ``height_range_mm`` may tighten the height spec (the paper's
+    Figure 3a applies h >= 0.48 mm, its model dot's height, where section 2 says 0.4 mm)."""
+    lo, hi = height_range_mm
+    if not 0 < lo < hi:
+        raise ValueError(f"height range must satisfy 0 < min < max, got {lo:g} to {hi:g} mm")
+    points = [assess(surface, r, height_range_mm) for r in surface.records]
+    return DesignSpace(points, str(surface.path), tuple(height_range_mm))
 
 
 def _symbol(p):
@@ -151,7 +155,7 @@ def _map(space, diameter, cell):
 
 def design_report(space):
     lines = [f"design space from {space.surface_path}",
-             f"constraints: height {HEIGHT_RANGE_MM[0]:g} to {HEIGHT_RANGE_MM[1]:g} mm (top "
+             f"constraints: height {space.height_range_mm[0]:g} to {space.height_range_mm[1]:g} mm (top "
              f"surface), F >= {MIN_BLOCKING_FORCE_MN:g} mN, B_c <= {MAX_CRITICAL_FIELD_MT:g} mT "
              "both ways"]
     for d in space.axis("diameter_mm"):

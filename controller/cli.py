@@ -107,10 +107,23 @@ def _add_power(sub):
 
 
 def _dot_critical_field(cfg, pressure_kPa):
-    """The configured dot's ON->OFF critical field (T) from the FE model, at the write pressure.
-
-    Until the response surface lands this runs the dot model (a few seconds); the coils never
-    take a hand-set threshold when the physics can say what it is."""
+    """The configured dot's ON->OFF critical field (T) at the write pressure: from the shipped
+    response surface when the design lies in its grid and its material and mesh are the
+    configuration's; otherwise from the dot model (a few seconds). Never a hand-set threshold."""
+    from controller.config import section_to_mapping
+    from cell.surface import ResponseSurface
+    d = cfg.dot
+    try:
+        surface = ResponseSurface.load()
+        if (surface.payload["material"] == section_to_mapping(cfg.material)
+                and surface.payload["mesh"] == section_to_mapping(cfg.mesh)):
+            dot = surface.dot(d.thickness * 1e3, d.prestretch, d.diameter * 1e3)
+            field = dot.critical_field(pressure_kPa * 1e3, "on_to_off")
+            print(f"  ... critical field of the configured dot at dP = {pressure_kPa:g} kPa "
+                  f"from the response surface {surface.path.name}", file=sys.stderr, flush=True)
+            return field
+    except ValueError as err:           # outside the grid, a failed neighbour, no surface
+        print(f"  ... response surface not usable here ({err})", file=sys.stderr)
     from dotfe.fabrication import fabricate
     from dotfe.loading import critical_load, pressurize
     print(f"  ... critical field of the configured dot at dP = {pressure_kPa:g} kPa (dotfe)",

@@ -76,9 +76,19 @@ def register(sub, parser_class):
     i.add_argument("file", nargs="?", help="surface file (default: the shipped one)")
     i.add_argument("--json", action="store_true", help="print one JSON object")
     i.set_defaults(run=run_info)
+    c = ssub.add_parser("check", help="measure the interpolation error: fresh FE runs at the "
+                        "centres of grid cells against the surface")
+    c.add_argument("file", nargs="?", help="surface file (default: the shipped one)")
+    c.add_argument("--points", type=int, default=8, metavar="N",
+                   help="cell centres to check, spread over the grid (default 8)")
+    c.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
+    c.set_defaults(run=run_check)
     d = sub.add_parser("design", help="the feasible design region of a dot, with and without "
                        "pneumatic assist (from a response surface)")
     d.add_argument("--surface", metavar="FILE", help="surface file (default: the shipped one)")
+    d.add_argument("--min-height-mm", type=float, default=0.4,
+                   help="smallest dot height that meets the spec (default 0.4, Library of "
+                        "Congress; the paper's Fig. 3a uses 0.48)")
     d.add_argument("--plot", metavar="DIR", help="write the design-space figures (PNG) into DIR")
     d.add_argument("--json", action="store_true", help="print one JSON object")
     d.set_defaults(run=run_design)
@@ -126,10 +136,39 @@ def run_info(args):
     return 0
 
 
+def run_check(args):
+    from cell.surface import ResponseSurface
+    from dotfe.surface_build import stderr_progress
+    from dotfe.surface_check import cell_centres, interpolation_errors
+    surface = ResponseSurface.load(args.file)
+    centres = cell_centres(surface)
+    if not centres or args.points < 1:
+        raise ValueError("no grid cell with four computed corners to check" if not centres
+                         else "--points must be at least 1")
+    pick = np.unique(np.linspace(0, len(centres) - 1, min(args.points, len(centres))).round())
+    points = [centres[int(i)] for i in pick]
+    rows = interpolation_errors(surface, points, args.workers, stderr_progress)
+    names = ("height", "critical_pressure", "critical_field", "blocking_force")
+    print(f"interpolation error of {surface.path} at {len(points)} cell centres (worst over "
+          "the pressure levels; relative to the fresh FE run)")
+    print("  t (mm)  lambda  " + "".join(f"{n:>19}" for n in names))
+    worst = {n: 0.0 for n in names}
+    for (t, lam, _), err in rows:
+        if err is None:
+            print(f"  {t:6g}  {lam:6g}  fresh FE run failed: not compared")
+            continue
+        print(f"  {t:6g}  {lam:6g}  " + "".join(f"{100 * err[n]:>18.2f}%" for n in names))
+        worst = {n: max(worst[n], err[n]) for n in names}
+    print("  worst           " + "".join(f"{100 * worst[n]:>18.2f}%" for n in names))
+    return 0
+
+
 def run_design(args):
     from cell.design_space import design_report, design_space
     from cell.surface import ResponseSurface
-    space = design_space(ResponseSurface.load(args.surface))
+    from cell.design_space import HEIGHT_RANGE_MM
+    space = design_space(ResponseSurface.load(args.surface),
+                         (args.min_height_mm, HEIGHT_RANGE_MM[1]))
     if args.plot:
         from cell.design_plots import plot_design_space
         for path in plot_design_space(space, args.plot):

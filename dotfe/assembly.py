@@ -4,7 +4,7 @@
 
 (A = d2W/dF2 is symmetric, so is k). In numpy these were einsum contractions over (component,
 function, element, point) and a COO to CSR conversion per Newton iteration: half the cost of a
-solve step. Fused point by point they are about 4 times faster (benchmarks/bench_material.py).
+solve step. Fused point by point they are about 3 times faster (benchmarks/bench_material.py).
 """
 import numba
 import numpy as np

@@ -18,10 +18,7 @@ from dotfe.loading import critical_load, pressurize
 from dotfe.reading import blocking_force
 from dotfe.stability import min_pole_stretch
 
-# braille constraints (paper section 2: World Blind Union and Library of Congress specifications)
-HEIGHT_RANGE_MM = (0.4, 0.9)
-MIN_BLOCKING_FORCE_MN = 50.0
-MAX_CRITICAL_FIELD_MT = 500.0  # upper end of the h-MRE's linear B-H range (paper section 3.2)
+from cell.spec import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN  # noqa: F401
 
 SCHEMA = "braille-sim/dot-characterization/1"
 

@@ -105,16 +105,34 @@ def new_payload(grid, material, mesh, command):
             "notes": NOTES, "designs": [missing_record(p) for p in grid.points()]}
 
 
-def _resume(path, fresh):
-    """The payload to continue: the file's, if it was made for the same surface."""
+def _resume(path, fresh, say):
+    """The payload to continue: the file's, if it was made for the same surface; or, for a grid
+    that differs but with the same material, mesh and pressure levels, the new grid with every
+    design the file has already computed carried over (a grid extension loses nothing)."""
     if not Path(path).exists():
         return fresh
     old = read_surface(path)
-    for key in ("grid", "material", "mesh"):
+    for key in ("material", "mesh"):
         if old[key] != fresh[key]:
             raise SurfaceFileError(f"{path} holds a surface of another {key}; give another "
                                    "--out (the file was left as it is)")
-    return old
+    if old["grid"] == fresh["grid"]:
+        return old
+    if old["grid"]["pressure_fraction"] != fresh["grid"]["pressure_fraction"]:
+        raise SurfaceFileError(f"{path} holds a surface of other pressure levels; give another "
+                               "--out (the file was left as it is)")
+    known = {design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]): r
+             for r in old["designs"] if r["status"] != "missing"}
+    designs = [known.get(design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]), r)
+               for r in fresh["designs"]]
+    kept = sum(r["status"] != "missing" for r in designs)
+    missing_from_new = len(known) - kept
+    if missing_from_new:
+        raise SurfaceFileError(f"{path}: the new grid leaves out {missing_from_new} computed "
+                               "designs of the file; give another --out (the file was left as "
+                               "it is)")
+    say(f"{path}: a new grid; {kept} computed designs carried over from the file, none lost")
+    return {**fresh, "designs": designs}
 
 
 def _order(points):
@@ -167,12 +185,12 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
     design is written (the tests interrupt a build there).
     """
     grid = grid if isinstance(grid, SurfaceGrid) else SurfaceGrid(**grid)
-    payload = _resume(path, new_payload(grid, material, mesh, command or build_command(grid)))
+    say = progress or (lambda text: None)
+    payload = _resume(path, new_payload(grid, material, mesh, command or build_command(grid)), say)
     index = {design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]): i
              for i, r in enumerate(payload["designs"])}
     todo = _order([p for p in grid.points()
                    if payload["designs"][index[design_key(*p)]]["status"] == "missing"])
-    say = progress or (lambda text: None)
     total, done0 = len(index), len(index) - len(todo)
     say(f"{path}: {total} designs, {done0} already computed, {len(todo)} to go")
     if not todo:
@@ -180,6 +198,8 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
         return 0
     fractions = grid.pressure_fraction
     engine, t0, failed = _Engine(workers, dask_address), time.perf_counter(), 0
+    cost_left = sum(_expected_cost(p) for p in todo)
+    cost_done = 0.0
     try:
         jobs = [(p, material, mesh, fractions) for p in todo]
         for n, record in enumerate(engine.run(design_record, jobs), start=1):
@@ -187,8 +207,11 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
                                                 record["diameter_mm"])]] = record
             write_surface(path, payload)
             failed += record["status"] == "failed"
-            say(_progress_line(record, done0 + n, total, failed, time.perf_counter() - t0,
-                               n, len(todo)))
+            cost = _expected_cost((record["thickness_mm"], 0, record["diameter_mm"]))
+            cost_done, cost_left = cost_done + cost, cost_left - cost
+            elapsed = time.perf_counter() - t0
+            say(_progress_line(record, done0 + n, total, failed, elapsed,
+                               elapsed * cost_left / cost_done))
             if on_saved is not None:
                 on_saved(record)
     finally:
@@ -196,8 +219,14 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
     return len(todo)
 
 
-def _progress_line(record, done, total, failed, elapsed, n, todo):
-    left = elapsed / n * (todo - n)
+def _expected_cost(point):
+    """Relative cost of a design for the time-left estimate: the elements along the radius grow
+    as D/t and the continuation steps with them (measured: t = 0.05 mm costs ~6 x t = 0.2 mm)."""
+    t_mm, _, d_mm = point
+    return (d_mm / t_mm) ** 1.3
+
+
+def _progress_line(record, done, total, failed, elapsed, left):
     status = record["status"] if record["status"] == "done" else \
         f"FAILED ({record['failures'][0][:80]})"
     return (f"[{done}/{total}] t = {record['thickness_mm']:g} mm, lambda = "

@@ -108,3 +108,24 @@ def test_grid_file_unknown_key_has_did_you_mean(tmp_path, capsys):
 def test_pressure_levels_must_be_odd_and_at_least_three(levels):
     with pytest.raises(ValueError, match="odd integer"):
         SurfaceGrid(thickness_mm=(0.2,), prestretch=(0.15,), pressure_levels=levels)
+
+
+def test_extending_the_grid_keeps_every_computed_design(reference, tmp_path):
+    path = tmp_path / "surface.json"
+    path.write_bytes(reference.read_bytes())
+    wider = SurfaceGrid(thickness_mm=(0.2, 0.3), prestretch=(0.05, 0.15, 0.175), pressure_levels=3)
+    computed = build_surface(path, wider, Material(), MESH)
+    assert computed == 2                          # only the new lambda = 0.175 column
+    old = {(r["thickness_mm"], r["prestretch"]): r for r in read_surface(reference)["designs"]}
+    for r in read_surface(path)["designs"]:
+        if (r["thickness_mm"], r["prestretch"]) in old:
+            assert r == old[(r["thickness_mm"], r["prestretch"])]
+
+
+def test_a_grid_that_drops_computed_designs_is_refused(reference, tmp_path):
+    path = tmp_path / "surface.json"
+    path.write_bytes(reference.read_bytes())
+    narrower = SurfaceGrid(thickness_mm=(0.2,), prestretch=(0.05, 0.15), pressure_levels=3)
+    with pytest.raises(SurfaceFileError, match="leaves out 2 computed designs"):
+        build_surface(path, narrower, Material(), MESH)
+    assert path.read_bytes() == reference.read_bytes()
