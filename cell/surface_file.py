@@ -34,6 +34,8 @@ UNITS = {
     "critical_field_off_to_on_mT": "mT", "blocking_force_mN": "mN",
     "indentation_travel_mm": "mm", "indentation_force_mN": "mN",
     "pole_stretch_min_on": "1", "pole_stretch_min_writing": "1",
+    "swept_volume_mm3": "mm^3", "natural_frequency_Hz": "Hz (at a density of 1000 kg/m^3)",
+    "field_path_field_mT": "mT", "field_path_pole_mm": "mm",
 }
 
 

@@ -9,10 +9,12 @@ import yaml
 
 from controller.config import ConfigError, load_config
 
-# the paper's design grid (section 5.3 and Figures 3-4): t = 0.025 to 0.325 mm by 0.025,
-# lambda = 0.05 to 0.2 by 0.025, D = 1.45 mm
+# the paper's design grid (section 3.2 and Figures 3-4): t = 0.025 to 0.325 mm by 0.025,
+# lambda = 0.05 to 0.2 by 0.025, D = 1.45 mm; extended here to t = 0.4 mm, because this model's
+# feasible region at dP = 0 reaches the paper's thickest plate (its critical field is higher
+# than the paper's 3D one, and falls with t beyond t = 0.2 mm)
 DEFAULT_GRID = {
-    "thickness_mm": tuple(np.round(np.arange(0.025, 0.32501, 0.025), 6)),
+    "thickness_mm": tuple(np.round(np.arange(0.025, 0.40001, 0.025), 6)),
     "prestretch": tuple(np.round(np.arange(0.05, 0.20001, 0.025), 6)),
     "diameter_mm": (1.45,),
     "pressure_levels": 5,

@@ -13,6 +13,7 @@ import numpy as np
 
 from dotfe.continuation import ContinuationFailure
 from dotfe.design import DotDesign, Material, MeshSpec
+from dotfe.dynamics import natural_frequency
 from dotfe.fabrication import fabricate
 from dotfe.loading import critical_load, pressurize
 from dotfe.reading import blocking_force
@@ -53,6 +54,8 @@ class Characterization:
     # smallest principal stretch near the pole, ON state and along the writing path to the snap
     # (a crease guide: below stability.CREASE_STRETCH the concave face may crease)
     pole_stretch_min_on: float = None
+    swept_volume_mm3: float = None       # air volume a snap ON -> OFF displaces (bottom face)
+    natural_frequency_Hz: float = None   # lowest mode of the ON state at dynamics.REFERENCE_DENSITY
     pole_stretch_min_writing: float = None
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
@@ -139,6 +142,10 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     res.pole_stretch_min_on = round(min_pole_stretch(fab.model, fab.u_on), 4)
     prof = fab.profile()
     res.profile_r_mm, res.profile_z_mm = _mm(prof[0]), _mm(prof[1])
+    bottom = fab.model.bottom
+    res.swept_volume_mm3 = round((bottom.volume(fab.u_on) - bottom.volume(fab.u_off)) * 1e9, 7)
+    freq = run("natural_frequency", natural_frequency, fab)
+    res.natural_frequency_Hz = None if freq is None else round(freq, 3)
 
     snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure")
     if snap is not None:
@@ -150,7 +157,7 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         upto = int(np.argmax(snap.loads)) + 1
         res.pole_stretch_min_writing = round(min(min_pole_stretch(fab.model, p.u)
                                                  for p in snap.path[:upto]), 4)
-        res.field_path_field_mT = [round(b * 1e3, 4) for b in snap.loads]
+        res.field_path_field_mT = [round(float(b) * 1e3, 4) for b in snap.loads]
         res.field_path_pole_mm = _mm(snap.pole)
         res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]
     snap = run("critical_field_off_to_on", critical_load, fab, fab.u_off, "field")
@@ -161,7 +168,7 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
         res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
         res.indentation_travel_mm = _mm(ind.travel)
-        res.indentation_force_mN = [round(f * 1e3, 4) for f in ind.force]
+        res.indentation_force_mN = [round(float(f) * 1e3, 4) for f in ind.force]
 
     levels = sorted(set(float(p) for p in pressures_kPa))
     if sweep_levels and res.critical_pressure_kPa:

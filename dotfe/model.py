@@ -78,6 +78,13 @@ class BottomFace:
         self._rows = np.repeat(self.dofs[:, None, :], nb, axis=1).ravel()
         self._cols = np.repeat(self.dofs[None, :, :], nb, axis=0).ravel()
 
+    def volume(self, u):
+        """V(u) = int 2 pi r z dr/dS dS: the volume between the bottom face and z = 0."""
+        ue = u[self.dofs]
+        ur, uz, dur = (np.einsum("ieq,ie->eq", self.Phi[c], ue) for c in range(3))
+        r, z, dr = self.X[0] + ur, self.X[1] + uz, self.dr0 + dur
+        return float(np.sum(r * z * dr * self.w))
+
     def load(self, u, with_tangent=True):
         n = len(u)
         ue = u[self.dofs]

@@ -29,6 +29,11 @@ NOTES = [
     "relation; exact but for the top/bottom face areas, 0.5 % in tests); at dP = 0 it is computed",
     "height_top_mm is the top-surface rise of the pole, what a finger feels",
     "blocking_force_mN is null at dP < 0 (the read phase uses overpressure)",
+    "field_path_*: the ON -> OFF equilibrium path at dP = 0 (field against pole rise), from the "
+    "ON state past the snap; the snap dynamics of cell reduce to one degree of freedom along it",
+    "natural_frequency_Hz: lowest vibration mode of the ON state at a density of 1000 kg/m^3; it "
+    "scales as sqrt(1000 kg/m^3 / rho)",
+    "swept_volume_mm3: the volume under the bottom face, ON minus OFF: the air a snap moves",
 ]
 
 
@@ -57,7 +62,11 @@ def design_record(point, material, mesh, fractions):
                   pole_stretch_min_on=res.pole_stretch_min_on,
                   pole_stretch_min_writing=res.pole_stretch_min_writing,
                   indentation_travel_mm=res.indentation_travel_mm,
-                  indentation_force_mN=res.indentation_force_mN)
+                  indentation_force_mN=res.indentation_force_mN,
+                  swept_volume_mm3=res.swept_volume_mm3,
+                  natural_frequency_Hz=res.natural_frequency_Hz,
+                  field_path_field_mT=res.field_path_field_mT,
+                  field_path_pole_mm=res.field_path_pole_mm)
     record.update(_pressure_arrays(res, fractions))
     return record
 
@@ -221,9 +230,10 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
 
 def _expected_cost(point):
     """Relative cost of a design for the time-left estimate: the elements along the radius grow
-    as D/t and the continuation steps with them (measured: t = 0.05 mm costs ~6 x t = 0.2 mm)."""
+    as D/t and the continuation steps with them (measured at the production mesh: t = 0.05 mm
+    costs ~6 x and t = 0.025 mm ~30 x what t = 0.2 mm does)."""
     t_mm, _, d_mm = point
-    return (d_mm / t_mm) ** 1.3
+    return (d_mm / t_mm) ** 1.5
 
 
 def _progress_line(record, done, total, failed, elapsed, left):
