@@ -153,13 +153,22 @@ class DotResponse:
     force_table: np.ndarray       # N (NaN at dP < 0)
     indentation_travel: np.ndarray  # m
     indentation_force: np.ndarray   # N
+    swept_volume: float = None      # m^3 of air a snap ON -> OFF moves
+    natural_frequency: float = None  # Hz at the reference density (1000 kg/m^3)
+    path_travel: np.ndarray = None  # ON -> OFF equilibrium path at dP = 0: pole travel / h_mid
+    path_field: np.ndarray = None   # ... and the field holding it there / B_c(dP = 0)
 
     @classmethod
     def blend(cls, corners, fractions, design):
         def mix(fn):
             return sum(w * fn(r) for w, r in corners)
         travel, force = _blend_indentation(corners)
-        return cls(design=design,
+        x, b = _blend_field_path(corners)
+        optional = {}
+        if all(r.get("natural_frequency_Hz") for _, r in corners):
+            optional = dict(swept_volume=mix(lambda r: r["swept_volume_mm3"]) * 1e-9,
+                            natural_frequency=mix(lambda r: r["natural_frequency_Hz"]))
+        return cls(design=design, path_travel=x, path_field=b, **optional,
                    height_mid=mix(lambda r: r["height_mid_mm"]) * 1e-3,
                    height=mix(lambda r: r["height_top_mm"]) * 1e-3,
                    critical_pressure=mix(lambda r: r["critical_pressure_kPa"]) * 1e3,
@@ -212,6 +221,21 @@ class DotResponse:
             raise SurfaceRangeError(f"{what} at dP/P_cr = {s:.2f}: the FE did not compute it "
                                     f"for a design next to {self.design}")
         return float(value)
+
+
+def _blend_field_path(corners):
+    """The ON -> OFF field path, blended at equal pole travel / h_mid, field / B_c(dP = 0)."""
+    curves = []
+    for w, r in corners:
+        pole = np.asarray(r.get("field_path_pole_mm") or [np.nan])
+        if not np.isfinite(pole).all() or len(pole) < 3:
+            return None, None                         # a surface made before paths were kept
+        field = np.asarray(r["field_path_field_mT"])
+        b_c = r["critical_field_on_to_off_mT"][len(r["critical_field_on_to_off_mT"]) // 2]
+        x = np.maximum.accumulate((pole[0] - pole) / pole[0])
+        curves.append((w, x, field / b_c))
+    x = np.linspace(0.0, min(c[1][-1] for c in curves), CURVE_POINTS)
+    return x, sum(w * np.interp(x, xc, bc) for w, xc, bc in curves)
 
 
 def _blend_indentation(corners):

@@ -96,7 +96,8 @@ def section_from_mapping(cls, mapping, where=""):
     try:
         obj = cls(**values)
     except (TypeError, ValueError) as err:
-        raise ConfigError(f"{where.rstrip('.')}: {err}") from None
+        prefix = where.rstrip(".")
+        raise ConfigError(f"{prefix}: {err}" if prefix else str(err)) from None
     return obj
 
 

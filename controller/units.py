@@ -23,7 +23,8 @@ SI_SCALE = {
     "Hz": 1.0,
     "kg": 1.0, "g": 1e-3, "mg": 1e-6,
     "mAh": 3.6,  # coulombs
-    "kA_per_m": 1e3,
+    "kA_per_m": 1e3, "kg_per_m3": 1.0,
+    "dm3_per_s_bar": 1e-8,   # sonic conductance (ISO 6358): 1 dm^3/(s bar) = 1e-8 m^3/(s Pa)
     "mm3": 1e-9, "mL": 1e-6,
 }
 

@@ -1,0 +1,154 @@
+"""The dots of a line: each its own design, drawn from the manufacturing scatter, with its
+thresholds read from the response surface (never from the FE solver).
+
+Thresholds are held as arrays over the dots so a line is evaluated at once: at a chamber
+pressure dP, every dot's B_c in each direction, its blocking force and whether the pressure
+alone snaps it. The dP dependence is each dot's surface table at fractions of its own P_cr
+(``cell.surface``), interpolated linearly.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cell.snap import SnapModel
+from cell.surface import SurfaceRangeError
+
+
+def _unit(name):
+    return {"unit": name}
+
+
+@dataclass(frozen=True)
+class ScatterConfig:
+    """Manufacturing scatter of a line's dots: normal, seeded, reproducible. Design choices:
+    2.5 % of the default 0.2 mm plate thickness (the order of a film applicator's gap
+    tolerance) and 0.005 in pre-stretch (0.01 mm on the 1.45 mm annulus cylinder)."""
+    thickness_std: float = field(default=0.005e-3, metadata=_unit("mm"))
+    prestretch_std: float = 0.005
+    seed: int = 1
+
+    def __post_init__(self):
+        if not (self.thickness_std >= 0 and self.prestretch_std >= 0):
+            raise ValueError("scatter: standard deviations must be zero or positive")
+        if not isinstance(self.seed, int):
+            raise ValueError(f"scatter.seed: must be an integer, got {self.seed!r}")
+
+
+@dataclass(frozen=True)
+class DynamicsConfig:
+    """Inertia and damping of the snap. Density: rule of mixtures for the paper's h-MRE
+    (VPS-32 with 18.7 vol % NdPrFeB, section 4.1) with typical densities of addition-cure
+    silicone (1.16 g/cm^3) and NdFeB powder (7.6 g/cm^3): 0.813 * 1.16 + 0.187 * 7.6 = 2.36
+    g/cm^3 (an estimate, not a measurement). Damping ratio 0.1: design choice (elastomer loss
+    factor of order 0.1-0.2; air damping neglected)."""
+    density: float = field(default=2360.0, metadata=_unit("kg_per_m3"))
+    damping_ratio: float = 0.1
+
+    def __post_init__(self):
+        if not self.density > 0:
+            raise ValueError(f"dynamics.density: must be positive, got {self.density!r}")
+        if not 0 <= self.damping_ratio < 1:
+            raise ValueError(f"dynamics.damping_ratio: must be in [0, 1), got {self.damping_ratio!r}")
+
+
+def _table_at(fractions, table, s):
+    """Row-wise linear interpolation: table (n, m) over common ``fractions`` at s (n,)."""
+    j = np.clip(np.searchsorted(fractions, s) - 1, 0, len(fractions) - 2)
+    x0, x1 = fractions[j], fractions[j + 1]
+    w = np.clip((s - x0) / (x1 - x0), 0.0, 1.0)
+    rows = np.arange(len(s))
+    y0, y1 = table[rows, j], table[rows, j + 1]
+    # on a level itself only that level counts (its neighbour may be one the FE could not do)
+    with np.errstate(invalid="ignore"):
+        return np.where(w == 0.0, y0, np.where(w == 1.0, y1, (1 - w) * y0 + w * y1))
+
+
+@dataclass
+class DotArray:
+    """n dots with their own designs (SI inside: m, Pa, T, N)."""
+    thickness: np.ndarray
+    prestretch: np.ndarray
+    diameter: float
+    height: np.ndarray
+    critical_pressure: np.ndarray
+    fractions: np.ndarray               # dP / P_cr of the tables
+    field_on_to_off: np.ndarray         # (n, m) T
+    field_off_to_on: np.ndarray
+    blocking_force_table: np.ndarray    # (n, m) N, NaN at dP < 0
+    swept_volume: np.ndarray            # m^3
+    snap: SnapModel
+
+    @classmethod
+    def from_surface(cls, surface, thickness, prestretch, diameter, dynamics):
+        responses = []
+        for t, lam in zip(thickness, prestretch):
+            try:
+                responses.append(surface.dot(t * 1e3, lam, diameter * 1e3))
+            except SurfaceRangeError as err:
+                raise ValueError(f"a dot of the line (t = {t * 1e3:.4f} mm, lambda = {lam:.4f})"
+                                 f" is outside what the surface can answer: {err}") from None
+        return cls(
+            thickness=np.asarray(thickness, float), prestretch=np.asarray(prestretch, float),
+            diameter=float(diameter), height=np.array([r.height for r in responses]),
+            critical_pressure=np.array([r.critical_pressure for r in responses]),
+            fractions=responses[0].fractions,
+            field_on_to_off=np.array([r.field_tables["on_to_off"] for r in responses]),
+            field_off_to_on=np.array([r.field_tables["off_to_on"] for r in responses]),
+            blocking_force_table=np.array([r.force_table for r in responses]),
+            swept_volume=np.array([r.swept_volume for r in responses]),
+            snap=SnapModel.from_responses(responses, dynamics.density, dynamics.damping_ratio))
+
+    @classmethod
+    def scattered(cls, surface, design, n, scatter, dynamics):
+        """n dots around ``design`` (a DotDesign) with the configured scatter and seed."""
+        rng = np.random.default_rng(scatter.seed)
+        t = design.thickness + scatter.thickness_std * rng.standard_normal(n)
+        lam = design.prestretch + scatter.prestretch_std * rng.standard_normal(n)
+        return cls.from_surface(surface, t, lam, design.diameter, dynamics)
+
+    def __len__(self):
+        return len(self.thickness)
+
+    def critical_field(self, pressure, direction="on_to_off"):
+        """|B_c| (T) of every dot at chamber pressure dP (Pa); 0 where pressure alone snaps it."""
+        s = pressure / self.critical_pressure
+        if direction == "on_to_off":
+            xs = np.r_[-1.0, self.fractions]
+            table = np.c_[np.zeros(len(self)), self.field_on_to_off]
+        elif direction == "off_to_on":
+            xs = np.r_[self.fractions, 1.0]
+            table = np.c_[self.field_off_to_on, np.zeros(len(self))]
+        else:
+            raise ValueError(f"direction must be 'on_to_off' or 'off_to_on', got {direction!r}")
+        if np.any(s > xs[-1]) or np.any(s < xs[0]):
+            out = np.zeros(len(self))            # beyond +-P_cr the pressure alone snaps it
+            inside = (s >= xs[0]) & (s <= xs[-1])
+            out[inside] = _table_at(xs, table[inside], s[inside])
+            beyond = s > xs[-1] if direction == "on_to_off" else s < xs[0]
+            out[beyond] = np.nan                  # no data: the dot is pushed into its well
+            return out
+        return _table_at(xs, table, s)
+
+    def pressure_snaps(self, pressure, state_on):
+        """Which dots the pressure alone snaps: ON dots at dP <= -P_cr, OFF dots at dP >= P_cr."""
+        s = pressure / self.critical_pressure
+        return np.where(state_on, s <= -1.0, s >= 1.0)
+
+    def blocking_force(self, pressure):
+        """F (N) of every ON dot at read pressure dP (Pa) in [0, 0.9 P_cr]."""
+        s = pressure / self.critical_pressure
+        keep = self.fractions >= 0
+        xs = self.fractions[keep]
+        if np.any(s < xs[0]) or np.any(s > xs[-1]):
+            raise ValueError(f"read pressure {pressure / 1e3:g} kPa is outside [0, 0.9 P_cr] "
+                             "of some dot of the line")
+        force = _table_at(xs, self.blocking_force_table[:, keep], s)
+        if np.isnan(force).any():
+            raise ValueError(f"blocking force at {pressure / 1e3:g} kPa: the surface lacks it "
+                             "for some dot of the line (a pressure level the FE could not do)")
+        return force
+
+    def equivalent_pressure_field(self, pressure, direction):
+        """The pressure's pull toward the other state, in units of each dot's B_c(0)."""
+        b0 = self.critical_field(0.0, direction)
+        return 1.0 - np.nan_to_num(self.critical_field(pressure, direction), nan=2.0 * b0) / b0

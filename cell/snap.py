@@ -1,0 +1,137 @@
+"""Snap dynamics of a dot: one degree of freedom along the FE's equilibrium path.
+
+The coordinate is x = pole travel / h_mid: 0 is ON (bump), 1 the flat, unstable mirror-symmetric
+state, 2 OFF (dimple). The surface gives the static path b(x) = B_eq(x) / B_c (the field that
+holds the dot at x, over its dP = 0 critical field) from ON past the fold (b = 1). Beyond the
+last computed point the unstable branch is continued linearly to b(1) = 0 (by mirror symmetry
+the flat state needs no field), and b(2 - x) = -b(x) gives the OFF half. The dot then moves as
+
+    x'' = (omega_0^2 / b'(0)) (beta(t) - b(x)) - 2 zeta omega_0 x'
+
+with beta the drive toward OFF in units of B_c: the coil field (down is toward OFF) plus the
+pressure's equivalent field beta_p(dP) = 1 - B_c(dP) / B_c(0) on the ON side (suction pushes
+toward OFF) and its mirror on the OFF side. The linearization at x = 0 is the FE's lowest
+vibration mode, omega_0 (``dotfe.dynamics``), and every static threshold is the surface's: the
+fold of b sits at 1, and beta_p reaches 1 at dP = -P_cr. What it neglects: the mode shape
+changes along the path (one degree of freedom), the unstable branch beyond the computed path is
+a straight line, the equivalent field of the pressure is taken as independent of x, the air's
+inertia and squeeze film, and the damping ratio zeta is a parameter, not a computed number.
+"""
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+REFERENCE_DENSITY = 1000.0   # kg/m^3, the density of the surface's natural frequencies
+STEPS_PER_PERIOD = 40        # explicit integration: 40 steps per natural period (error < 1e-3)
+
+
+def complete_path(x_path, b_path, points=24):
+    """The path over [0, 2]: computed part, linear unstable branch to (1, 0), and its mirror."""
+    x_end, b_end = x_path[-1], b_path[-1]
+    if not 0 < x_end < 1:
+        raise ValueError(f"field path ends at x = {x_end:g}: expected inside (0, 1)")
+    x_unstable = np.linspace(x_end, 1.0, points)[1:]
+    b_unstable = b_end * (1.0 - x_unstable) / (1.0 - x_end)
+    x_half = np.r_[x_path, x_unstable]
+    b_half = np.r_[b_path, b_unstable]
+    x = np.r_[x_half, 2.0 - x_half[-2::-1]]
+    b = np.r_[b_half, -b_half[-2::-1]]
+    return x, b
+
+
+@numba.njit(cache=True)
+def _path_value(xs, bs, x):
+    if x <= xs[0]:
+        return bs[0] + (bs[1] - bs[0]) / (xs[1] - xs[0]) * (x - xs[0])
+    n = xs.shape[0]
+    if x >= xs[n - 1]:
+        return bs[n - 1] + (bs[n - 1] - bs[n - 2]) / (xs[n - 1] - xs[n - 2]) * (x - xs[n - 1])
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if xs[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    w = (x - xs[lo]) / (xs[hi] - xs[lo])
+    return (1.0 - w) * bs[lo] + w * bs[hi]
+
+
+@numba.njit(cache=True)
+def _integrate(xs, bs, gain, omega, zeta, x, v, beta, dt, record_every):
+    """Velocity Verlet with linear damping for every dot; beta (n_steps, n_dots)."""
+    n_steps, n_dots = beta.shape
+    out = np.empty((n_steps // record_every + 1, n_dots))
+    out[0] = x
+    k = 1
+    for d in range(n_dots):
+        a = gain[d] * (beta[0, d] - _path_value(xs[d], bs[d], x[d])) - 2 * zeta[d] * omega[d] * v[d]
+        for s in range(1, n_steps):
+            x_new = x[d] + v[d] * dt + 0.5 * a * dt * dt
+            v_half = v[d] + 0.5 * a * dt
+            f = gain[d] * (beta[s, d] - _path_value(xs[d], bs[d], x_new))
+            # implicit in the damping term: stable for any zeta at this step
+            v_new = (v_half + 0.5 * dt * f) / (1.0 + zeta[d] * omega[d] * dt)
+            a = f - 2 * zeta[d] * omega[d] * v_new
+            x[d], v[d] = x_new, v_new
+            if s % record_every == 0:
+                out[s // record_every, d] = x_new
+    return out[:k + (n_steps - 1) // record_every]
+
+
+@dataclass
+class SnapModel:
+    """The dynamics of n dots: paths (n, m) over a common length m, and their rates."""
+    path_x: np.ndarray
+    path_b: np.ndarray
+    omega: np.ndarray          # rad/s, lowest mode at the device's density
+    zeta: np.ndarray
+
+    @classmethod
+    def from_responses(cls, responses, density, damping_ratio):
+        """From ``cell.surface.DotResponse`` objects (frequencies scaled to ``density``)."""
+        if any(r.path_travel is None or r.natural_frequency is None for r in responses):
+            raise ValueError("the response surface has no field paths or natural frequencies "
+                             "(made by an older braille-sim): rebuild it")
+        paths = [complete_path(r.path_travel, r.path_field) for r in responses]
+        if len({len(p[0]) for p in paths}) != 1:
+            raise ValueError("field paths of unequal length")   # the surface blends to one length
+        xs = np.array([p[0] for p in paths])
+        bs = np.array([p[1] for p in paths])
+        f = np.array([r.natural_frequency for r in responses]) * np.sqrt(REFERENCE_DENSITY / density)
+        return cls(xs, bs, 2 * np.pi * f, np.full(len(responses), float(damping_ratio)))
+
+    @property
+    def gain(self):
+        slope = (self.path_b[:, 1] - self.path_b[:, 0]) / (self.path_x[:, 1] - self.path_x[:, 0])
+        return self.omega ** 2 / slope
+
+    def time_step(self):
+        return float(2 * np.pi / self.omega.max() / STEPS_PER_PERIOD)
+
+    def integrate(self, x0, v0, beta, dt, record_every=1):
+        """Advance every dot through the drive beta (n_steps, n_dots) with step dt (s).
+
+        Returns (x history (n_steps // record_every + 1, n_dots), final x, final v)."""
+        x, v = np.array(x0, dtype=float), np.array(v0, dtype=float)
+        beta = np.ascontiguousarray(beta, dtype=float)
+        hist = _integrate(self.path_x, self.path_b, self.gain, self.omega, self.zeta, x, v,
+                          beta, float(dt), int(record_every))
+        return hist, x, v
+
+    def equilibrium(self, beta_p, side):
+        """The static x of each dot under the pressure's equivalent field beta_p on ``side``
+        (0 ON, 2 OFF), or NaN where beta_p exceeds that side's threshold (it has snapped)."""
+        out = np.full(len(beta_p), np.nan)
+        for d, (xs, bs) in enumerate(zip(self.path_x, self.path_b)):
+            half = xs <= 1.0
+            xh, bh = xs[half], bs[half]
+            fold = int(np.argmax(bh))
+            target = beta_p[d] if side[d] == 0 else -beta_p[d]
+            if target <= bh[fold]:
+                slope = (bh[1] - bh[0]) / (xh[1] - xh[0])
+                x_on = target / slope if target < 0 else np.interp(target, bh[: fold + 1],
+                                                                   xh[: fold + 1])
+                out[d] = x_on if side[d] == 0 else 2.0 - x_on
+        return out
