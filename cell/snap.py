@@ -102,6 +102,11 @@ class SnapModel:
         f = np.array([r.natural_frequency for r in responses]) * np.sqrt(REFERENCE_DENSITY / density)
         return cls(xs, bs, 2 * np.pi * f, np.full(len(responses), float(damping_ratio)))
 
+    def subset(self, index):
+        """The model of the dots ``index``."""
+        return SnapModel(self.path_x[index], self.path_b[index], self.omega[index],
+                         self.zeta[index])
+
     @property
     def gain(self):
         slope = (self.path_b[:, 1] - self.path_b[:, 0]) / (self.path_x[:, 1] - self.path_x[:, 0])

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import yaml
 
+from cell.config import CellConfig
 from coils.config import CoilSystemConfig
 from dotfe.design import DotDesign, Material, MeshSpec
 from controller.units import SI_SCALE, from_si, to_si
@@ -31,6 +32,7 @@ class DeviceConfig:
     material: Material = dataclasses.field(default_factory=Material)
     mesh: MeshSpec = dataclasses.field(default_factory=MeshSpec)
     coils: CoilSystemConfig = dataclasses.field(default_factory=CoilSystemConfig)
+    cell: CellConfig = dataclasses.field(default_factory=CellConfig)
 
 
 def _unit_of(f):

@@ -68,3 +68,36 @@ coils:
     duration_h: 4.0
     thermal_resistance_K_per_W: 150.0
   critical_field_mT: 100.0
+# cell: see cell/dots.py, cell/pneumatics.py and cell/config.py for the source of each default
+cell:
+  scatter:                  # manufacturing scatter of each dot's design (seeded): design choice
+    thickness_std_mm: 0.005
+    prestretch_std: 0.005
+    seed: 1
+  dynamics:
+    density_kg_per_m3: 2360.0   # rule of mixtures, VPS-32 + 18.7 vol % NdPrFeB (paper section 4.1)
+    damping_ratio: 0.1          # design choice
+  chamber:                  # one chamber per line
+    base_volume_mm3: 5000.0     # 40 cells x 6.2 mm x 10 mm x 2 mm: design choice
+    polytropic_exponent: 1.0    # isothermal: wall heat exchange in ~18 ms
+    temperature_K: 293.15
+    atmosphere_pressure_kPa: 101.325
+    supply_gauge_pressure_kPa: 40.0    # read and set level; [paper] section 3.3, |dP| >= 40 kPa
+    vacuum_gauge_pressure_kPa: -60.0   # erase level; [paper] section 3.3, -60 kPa halves B_c
+    supply_valve:               # ISO 6358 sonic conductance and critical ratio: design choice,
+      conductance_dm3_per_s_bar: 0.08  # order of miniature 2/2 solenoid valves
+      critical_ratio: 0.4
+      subsonic_exponent: 0.5
+    vacuum_valve:
+      conductance_dm3_per_s_bar: 0.08
+      critical_ratio: 0.4
+      subsonic_exponent: 0.5
+    vent_valve:
+      conductance_dm3_per_s_bar: 0.08
+      critical_ratio: 0.4
+      subsonic_exponent: 0.5
+    leak_conductance_dm3_per_s_bar: 0.0
+    leak_critical_ratio: 0.5
+    laminar_ratio: 0.999
+  reading:
+    finger_force_mN: 50.0       # [paper] section 2: a reading finger's force

@@ -1,0 +1,26 @@
+"""The ``cell`` section of the device configuration: the dots' scatter and dynamics, the
+chamber under a line, and the reading finger. Defaults are cited where they are set."""
+from dataclasses import dataclass, field
+
+from cell.dots import DynamicsConfig, ScatterConfig
+from cell.pneumatics import ChamberConfig
+from coils.config import _check, _unit
+
+
+@dataclass(frozen=True)
+class ReadingConfig:
+    """A reading finger. 50 mN: the normal force of an index finger reading braille, the
+    figure behind the standard's blocking-force minimum (paper section 2, after Runyan and
+    Blazie 2011)."""
+    finger_force: float = field(default=50e-3, metadata=_unit("mN"))
+
+    def __post_init__(self):
+        _check(self, [("finger_force", lambda v: v > 0, "positive")])
+
+
+@dataclass(frozen=True)
+class CellConfig:
+    scatter: ScatterConfig = field(default_factory=ScatterConfig)
+    dynamics: DynamicsConfig = field(default_factory=DynamicsConfig)
+    chamber: ChamberConfig = field(default_factory=ChamberConfig)
+    reading: ReadingConfig = field(default_factory=ReadingConfig)
