@@ -139,12 +139,13 @@ class DotArray:
         s = pressure / self.critical_pressure
         keep = self.fractions >= 0
         xs = self.fractions[keep]
+        kPa = float(np.max(np.atleast_1d(pressure))) / 1e3
         if np.any(s < xs[0]) or np.any(s > xs[-1]):
-            raise ValueError(f"read pressure {pressure / 1e3:g} kPa is outside [0, 0.9 P_cr] "
+            raise ValueError(f"read pressure {kPa:g} kPa is outside [0, 0.9 P_cr] "
                              "of some dot of the line")
         force = _table_at(xs, self.blocking_force_table[:, keep], s)
         if np.isnan(force).any():
-            raise ValueError(f"blocking force at {pressure / 1e3:g} kPa: the surface lacks it "
+            raise ValueError(f"blocking force at {kPa:g} kPa: the surface lacks it "
                              "for some dot of the line (a pressure level the FE could not do)")
         return force
 

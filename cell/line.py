@@ -87,6 +87,7 @@ class Line:
         if crosstalk.shape != (len(dots), len(dots)):
             raise ValueError(f"crosstalk matrix {crosstalk.shape} does not fit {len(dots)} dots")
         self.dots, self.crosstalk, self.drive, self.chamber = dots, crosstalk, drive, chamber
+        self.surface = None
 
     @classmethod
     def build(cls, config, surface=None):
@@ -102,7 +103,9 @@ class Line:
         bridge = config.coils.bridge
         drive = Drive(config.coils.supply.voltage, coils.resistance + 2 * bridge.on_resistance,
                       coils.inductance, bridge.diode_forward_voltage)
-        return cls(dots, coils.crosstalk, drive, config.cell.chamber)
+        line = cls(dots, coils.crosstalk, drive, config.cell.chamber)
+        line.surface = surface
+        return line
 
     def simulate(self, pulses, valves, t_end, initial_on, initial_gauge=0.0):
         """Run time-stamped ``pulses`` (Pulse) and ``valves`` ((t, valve, open)) to ``t_end``."""

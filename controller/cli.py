@@ -150,6 +150,8 @@ def build_parser():
     _add_power(sub)
     from controller import cli_surface
     cli_surface.register(sub, _Parser)
+    from controller import cli_cell
+    cli_cell.register(sub)
     return parser
 
 

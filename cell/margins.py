@@ -1,0 +1,222 @@
+"""Does the half-select scheme work? Margins of the configured device.
+
+Erase phase: the chamber at suction dP_e < 0, the coils of the dots to erase fire down; set
+phase: the chamber at overpressure dP_s > 0, the coils of the dots to set fire up. In each phase
+
+- a selected dot must switch: its own coil's field B_sel exceeds its B_c at that pressure;
+  margin_selected = B_sel / max_i B_c,i - 1 over the scattered dots;
+- every other dot must hold: the worst field any dot gets from the other coils fired in the
+  same slot (the ``max_simultaneous_coils`` strongest crosstalk terms, all of the harmful
+  sign), against its own B_c; margin_unselected = 1 - max_i B_x,i / B_c,i;
+- the pressure alone must snap nothing: margin_pressure = 1 - |dP| / min_i P_cr,i.
+
+These are static (quasi-static thresholds); ``cell.snap`` shows the dynamic side (a step field
+overshoots and snaps a dot at a little less than its static B_c, a short pulse fails). The
+write yield is the fraction of dots, over Monte Carlo lines drawn from the scatter, that switch
+when selected and hold when not in both phases. The read window is the range of read
+pressures where every ON dot's blocking force exceeds the finger's force and no OFF dot pops
+up (dP < P_cr). The best operating point maximizes the worst of the margins over the two
+pressures and the pulse amplitude (as a fraction of the full rail current).
+"""
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from cell.dots import DotArray
+
+PRESSURE_POINTS = 37
+AMPLITUDE_POINTS = 21
+
+
+@dataclass
+class PhaseMargins:
+    unknown: int                       # dots whose B_c at this pressure the surface lacks
+    pressure_kPa: float
+    selected_field_mT: float
+    max_critical_field_mT: float       # over the dots, at this pressure and direction
+    worst_crosstalk_ratio: float       # max_i B_x,i / B_c,i
+    selected: float
+    unselected: float
+    pressure: float
+
+    @property
+    def worst(self):
+        values = (self.selected, self.unselected, self.pressure)
+        return float("nan") if any(np.isnan(values)) else min(values)
+
+
+def worst_crosstalk(crosstalk, simultaneous):
+    """Per dot, the sum of the ``simultaneous - 1`` largest |K[i, j]| over the other coils
+    (T/A): the most field a slot of that many coils can put on a dot it does not select."""
+    off = np.abs(crosstalk - np.diag(np.diag(crosstalk)))
+    k = max(simultaneous - 1, 0)
+    if k == 0:
+        return np.zeros(len(crosstalk))
+    return np.sort(off, axis=1)[:, -k:].sum(axis=1)
+
+
+def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous):
+    """Margins of one phase at chamber pressure (Pa) and peak coil current (A)."""
+    b_c = dots.critical_field(pressure, direction)
+    known = ~np.isnan(b_c)           # NaN: a pressure level the FE could not do, or beyond it
+    own = np.abs(np.diag(crosstalk)) * current
+    b_x = worst_crosstalk(crosstalk, simultaneous) * current
+    if not known.any():
+        nan = float("nan")
+        return PhaseMargins(len(b_c), round(pressure / 1e3, 3), round(float(own.min()) * 1e3, 2),
+                            nan, nan, nan, nan, nan)
+    b_k = b_c[known]
+    ratio = float(np.max(b_x[known] / np.where(b_k > 0, b_k, 1e-30)))
+    return PhaseMargins(
+        unknown=int((~known).sum()), pressure_kPa=round(pressure / 1e3, 3),
+        selected_field_mT=round(float(own.min()) * 1e3, 2),
+        max_critical_field_mT=round(float(b_k.max()) * 1e3, 2), worst_crosstalk_ratio=ratio,
+        selected=float(own.min() / b_k.max() - 1.0), unselected=1.0 - ratio,
+        pressure=float(1.0 - abs(pressure) / dots.critical_pressure.min()))
+
+
+def write_yield(lines, crosstalk, current, erase_pressure, set_pressure, simultaneous):
+    """Fraction of dots, over Monte Carlo ``lines`` (DotArrays), that switch when selected and
+    hold when not, in both phases (static thresholds)."""
+    good = total = 0
+    b_x_unit = worst_crosstalk(crosstalk, simultaneous)
+    own = np.abs(np.diag(crosstalk)) * current
+    for dots in lines:
+        ok = np.ones(len(dots), bool)
+        for p, direction in ((erase_pressure, "on_to_off"), (set_pressure, "off_to_on")):
+            b_c = dots.critical_field(p, direction)
+            ok &= ~np.isnan(b_c)              # a dot whose threshold is unknown is not counted good
+            b_c = np.nan_to_num(b_c, nan=np.inf)
+            ok &= (own > b_c) & (b_x_unit * current < b_c)
+            ok &= np.abs(p) < dots.critical_pressure
+        good += int(ok.sum())
+        total += len(dots)
+    return good / total
+
+
+def read_window(dots, finger_force):
+    """(lowest, highest) read dP (Pa) where every ON dot holds the finger and no OFF dot pops
+    up, or None; searched over [0, 0.9 min P_cr] (the surface's range)."""
+    top = 0.9 * dots.critical_pressure.min()
+    ok = []
+    for p in np.linspace(0.0, top, 91):
+        try:
+            ok.append((p, bool(np.all(dots.blocking_force(np.full(len(dots), p)) >= finger_force))))
+        except ValueError:
+            ok.append((p, False))
+    good = [p for p, fine in ok if fine]
+    return (min(good), max(good)) if good else None
+
+
+@dataclass
+class Margins:
+    erase: PhaseMargins
+    set: PhaseMargins
+    amplitude: float                   # fraction of the full rail current
+    peak_current_A: float
+    write_yield: float
+    read_window_kPa: tuple
+    best: dict                          # the operating point that maximizes the worst margin
+    binding: str
+    min_pulse_width_us: float = None
+
+    @property
+    def works(self):
+        return self.erase.worst > 0 and self.set.worst > 0 and self.read_window_kPa is not None
+
+    def to_dict(self):
+        d = asdict(self)
+        d.update(works=self.works, erase_worst=self.erase.worst, set_worst=self.set.worst)
+        return d
+
+
+def _binding(erase, set_, window):
+    names = [("erase: a selected dot does not switch", erase.selected),
+             ("erase: crosstalk snaps an unselected dot", erase.unselected),
+             ("erase: suction alone snaps dots", erase.pressure),
+             ("set: a selected dot does not switch", set_.selected),
+             ("set: crosstalk snaps an unselected dot", set_.unselected),
+             ("set: overpressure alone snaps dots", set_.pressure)]
+    name, value = min(names, key=lambda kv: kv[1])
+    if window is None and value > 0:
+        return "read: no pressure gives every ON dot the finger's force"
+    return name
+
+
+def _score(m):
+    """Worst margin, with a pressure where some dot's threshold is unknown ranked last."""
+    return -np.inf if np.isnan(m.worst) or m.unknown else m.worst
+
+
+def best_operating_point(dots, crosstalk, full_current, simultaneous):
+    """Erase and set pressures and the amplitude that maximize the worst static margin."""
+    pcr = dots.critical_pressure.min()
+    pressures = np.linspace(0.0, 0.95, PRESSURE_POINTS) * pcr
+    best = None
+    for amplitude in np.linspace(0.05, 1.0, AMPLITUDE_POINTS):
+        current = amplitude * full_current
+        erase = max((phase_margins(dots, crosstalk, current, -p, "on_to_off", simultaneous)
+                     for p in pressures), key=_score)
+        set_ = max((phase_margins(dots, crosstalk, current, p, "off_to_on", simultaneous)
+                    for p in pressures), key=_score)
+        worst = min(erase.worst, set_.worst)
+        if np.isnan(worst):
+            continue
+        if best is None or worst > best["worst_margin"]:
+            best = {"worst_margin": worst, "amplitude": float(amplitude),
+                    "erase_pressure_kPa": erase.pressure_kPa, "set_pressure_kPa": set_.pressure_kPa}
+    return best
+
+
+def min_pulse_width(dots, drive, own_field_per_ampere, pressure, direction="on_to_off",
+                    lo=0.5e-6, hi=2e-3, iterations=24):
+    """Shortest full-rail pulse (s) that snaps dot 0 at chamber pressure dP (Pa), or None."""
+    snap = dots.snap.subset([0])
+    b0 = dots.critical_field(0.0)[0]
+    sign = 1.0 if direction == "on_to_off" else -1.0    # toward OFF is field down
+    from cell.line import Line
+    beta_p = Line(dots, np.eye(len(dots)), drive, None)._pressure_drive(pressure)[0]
+    start = np.array([0.0 if direction == "on_to_off" else 2.0])
+    x0 = snap.equilibrium(np.array([beta_p]), start.astype(int))
+    if np.isnan(x0[0]):
+        return 0.0                                         # the pressure alone snaps it
+    dt = snap.time_step()
+    settle = 12 * 2 * np.pi / snap.omega[0]
+
+    def writes(width):
+        t = np.arange(int((width + drive.decay_time(width) + settle) / dt)) * dt
+        beta = sign * own_field_per_ampere * drive.current(t, width) / b0 + beta_p
+        _, x, _ = snap.integrate(x0.copy(), [0.0], beta[:, None], dt)
+        return (x[0] > 1.0) if direction == "on_to_off" else (x[0] < 1.0)
+
+    if not writes(hi):
+        return None
+    for _ in range(iterations):
+        mid = np.sqrt(lo * hi)
+        lo, hi = (lo, mid) if writes(mid) else (mid, hi)
+    return hi
+
+
+def device_margins(line, config, monte_carlo_lines=20):
+    """Margins of the device as configured (its chamber levels and full pulse amplitude)."""
+    chamber, limits = config.cell.chamber, config.coils.limits
+    full = line.drive.voltage / line.drive.resistance
+    k = line.crosstalk
+    erase = phase_margins(line.dots, k, full, chamber.vacuum_gauge_pressure, "on_to_off",
+                          limits.max_simultaneous_coils)
+    set_ = phase_margins(line.dots, k, full, chamber.supply_gauge_pressure, "off_to_on",
+                         limits.max_simultaneous_coils)
+    scatter = config.cell.scatter
+    lines = [DotArray.scattered(line.surface, config.dot, len(line.dots),
+                                type(scatter)(scatter.thickness_std, scatter.prestretch_std,
+                                              scatter.seed + 1000 + m), config.cell.dynamics)
+             for m in range(monte_carlo_lines)]
+    y = write_yield(lines, k, full, chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure,
+                    limits.max_simultaneous_coils)
+    window = read_window(line.dots, config.cell.reading.finger_force)
+    best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils)
+    width = min_pulse_width(line.dots, line.drive, abs(k[0, 0]), chamber.vacuum_gauge_pressure)
+    return Margins(erase, set_, 1.0, full, y,
+                   None if window is None else tuple(round(p / 1e3, 2) for p in window),
+                   best, _binding(erase, set_, window),
+                   None if width is None else round(width * 1e6, 2))
