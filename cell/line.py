@@ -57,7 +57,8 @@ class Drive:
         rise = i_inf * (1.0 - np.exp(-np.clip(t, 0, width) / self.tau))
         i_end = i_inf * (1.0 - np.exp(-width / self.tau))
         back = (self.voltage + 2 * self.diode_drop) / self.resistance
-        after = np.maximum(-back + (i_end + back) * np.exp(-(t - width) / self.tau), 0.0)
+        after = np.maximum(-back + (i_end + back) * np.exp(-np.clip(t - width, 0, None) / self.tau),
+                           0.0)
         return np.where(t < 0, 0.0, np.where(t <= width, rise, after))
 
     def decay_time(self, width):
@@ -115,11 +116,12 @@ class Line:
         for p in pulses:
             if not 0 <= p.coil < len(self.dots) or p.polarity not in (1, -1) or p.width <= 0:
                 raise ValueError(f"bad pulse {p}: coil index, polarity +-1, positive width")
+        windows = _windows(sorted(pulses, key=lambda p: p.start), self.drive,
+                           SETTLE_PERIODS * 2 * np.pi / self.dots.snap.omega.min())
+        t_end = max([t_end] + [w[1] for w in windows])     # every pulse is followed to its end
         chamber = pneumatics.simulate(self.chamber, list(valves), t_end,
                                       initial_gauge=initial_gauge, output_step=1e-4)
         run = LineRun(on.copy(), on, [], chamber)
-        windows = _windows(sorted(pulses, key=lambda p: p.start), self.drive,
-                           SETTLE_PERIODS * 2 * np.pi / self.dots.snap.omega.min())
         t_prev = 0.0
         for t0, t1, group in windows:
             self._quasi_static(run, t_prev, t0)
@@ -142,30 +144,41 @@ class Line:
         snap = self.dots.snap
         dt = snap.time_step()
         t = t0 + np.arange(int(np.ceil((t1 - t0) / dt)) + 1) * dt
-        field = np.zeros((len(t), len(self.dots)))              # T, up positive
-        for p in group:
-            field += np.outer(p.polarity * self.drive.current(t - p.start, p.width),
-                              self.crosstalk[:, p.coil])
         b0 = self.dots.critical_field(0.0)
-        active = np.nonzero(np.abs(field).max(axis=0) > ACTIVE_FRACTION * b0)[0]
+        i_peak = self.drive.voltage / self.drive.resistance
+        # the dots a pulse can move at all (its field bound above a fraction of their B_c)
+        reach = [np.nonzero(np.abs(self.crosstalk[:, p.coil]) * i_peak
+                            > ACTIVE_FRACTION * b0)[0] for p in group]
+        active = np.unique(np.concatenate(reach)) if reach else np.zeros(0, int)
         run.windows.append((t0, t1, active.tolist()))
         if not len(active):
             return
+        column = {d: k for k, d in enumerate(active)}
+        field = np.zeros((len(t), len(active)))                # T, up positive
+        for p, rows in zip(group, reach):
+            i0 = int((p.start - t0) / dt)
+            i1 = min(len(t), int((p.start + p.width + self.drive.decay_time(p.width) - t0) / dt) + 2)
+            cols = [column[d] for d in rows]
+            current = p.polarity * self.drive.current(t[i0:i1] - p.start, p.width)
+            field[i0:i1, cols] += np.outer(current, self.crosstalk[rows, p.coil])
         # the chamber moves over tens of ms: its pressure is constant over a window of ~1 ms
         dp = float(run.chamber.pressure_at(t0)) - self.chamber.atmosphere_pressure
         beta_p = self._pressure_drive(dp)[active]
-        beta = -field[:, active] / b0[active] + beta_p
+        beta = -field / b0[active] + beta_p
         on = run.final_on[active]
         sub = snap.subset(active)
         side = np.where(on, 0, 2)
         x0 = sub.equilibrium(beta_p, side)
         x0 = np.where(np.isnan(x0), side, x0)          # (a pressure snap is handled outside)
-        _, x, _ = sub.integrate(x0, np.zeros(len(active)), beta, dt)
+        every = 10
+        hist, x, _ = sub.integrate(x0, np.zeros(len(active)), beta, dt, record_every=every)
         now_on = x < 1.0
-        for d, was, is_on in zip(active, on, now_on):
+        for k, (d, was, is_on) in enumerate(zip(active, on, now_on)):
             if was != is_on:
+                crossed = np.nonzero((hist[:, k] < 1.0) == is_on)[0]
+                when = t[min(len(t) - 1, every * int(crossed[0]))] if len(crossed) else t1
                 run.final_on[d] = is_on
-                run.snaps.append((float(t1), int(d), "off_to_on" if is_on else "on_to_off",
+                run.snaps.append((float(when), int(d), "off_to_on" if is_on else "on_to_off",
                                   "field"))
 
     def _pressure_drive(self, dp):

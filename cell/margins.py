@@ -119,6 +119,8 @@ class Margins:
     best: dict                          # the operating point that maximizes the worst margin
     binding: str
     min_pulse_width_us: float = None
+    to_suction_ms: float = None         # chamber: read (overpressure) level -> suction
+    to_overpressure_ms: float = None    # chamber: suction -> overpressure (set and read) level
 
     @property
     def works(self):
@@ -216,7 +218,10 @@ def device_margins(line, config, monte_carlo_lines=20):
     window = read_window(line.dots, config.cell.reading.finger_force)
     best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils)
     width = min_pulse_width(line.dots, line.drive, abs(k[0, 0]), chamber.vacuum_gauge_pressure)
+    from cell.pneumatics import switching_times
+    switching = switching_times(chamber)
     return Margins(erase, set_, 1.0, full, y,
                    None if window is None else tuple(round(p / 1e3, 2) for p in window),
                    best, _binding(erase, set_, window),
-                   None if width is None else round(width * 1e6, 2))
+                   None if width is None else round(width * 1e6, 2),
+                   round(switching.to_suction * 1e3, 2), round(switching.to_overpressure * 1e3, 2))

@@ -57,6 +57,9 @@ def run_margins(args):
     out.append("read window: " + (f"{window[0]:g} to {window[1]:g} kPa (F >= "
                f"{cfg.cell.reading.finger_force * 1e3:g} mN for every ON dot, no OFF dot pops)"
                if window else "none"))
+    out.append(f"chamber: read level -> suction in {m.to_suction_ms:g} ms, suction -> "
+               f"overpressure in {m.to_overpressure_ms:g} ms (one refresh's pneumatic time "
+               f"{m.to_suction_ms + m.to_overpressure_ms:g} ms)")
     width = m.min_pulse_width_us
     out.append("minimum full-rail pulse for dot 1 at the erase pressure: "
                + (f"{width:g} us" if width is not None else "none writes it"))
