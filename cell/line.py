@@ -75,10 +75,33 @@ class LineRun:
     snaps: list                       # (time s, dot, "on_to_off" | "off_to_on", cause)
     chamber: object                   # pneumatics.ChamberResult
     windows: list = field(default_factory=list)   # (t0, t1, dots integrated)
+    pulses: list = field(default_factory=list)
+    drive: Drive = None
+    crosstalk: np.ndarray = None
 
     @property
     def pressure(self):
         return self.chamber.gauge
+
+    def states_at(self, t):
+        """ON (True) / OFF of every dot at time t (s), from the snap events."""
+        on = self.initial_on.copy()
+        for when, dot, direction, _ in sorted(self.snaps):
+            if when <= t:
+                on[dot] = direction == "off_to_on"
+        return on
+
+    def coil_currents(self, t):
+        """Current (A) of every coil at times t (s): (len(t), n_coils)."""
+        t = np.atleast_1d(np.asarray(t, float))
+        out = np.zeros((len(t), len(self.initial_on)))
+        for p in self.pulses:
+            out[:, p.coil] += p.polarity * self.drive.current(t - p.start, p.width)
+        return out
+
+    def dot_fields(self, t):
+        """Effective field (T, up positive) at every dot at times t (s)."""
+        return self.coil_currents(t) @ self.crosstalk.T
 
 
 class Line:
@@ -121,7 +144,8 @@ class Line:
         t_end = max([t_end] + [w[1] for w in windows])     # every pulse is followed to its end
         chamber = pneumatics.simulate(self.chamber, list(valves), t_end,
                                       initial_gauge=initial_gauge, output_step=1e-4)
-        run = LineRun(on.copy(), on, [], chamber)
+        run = LineRun(on.copy(), on, [], chamber, pulses=list(pulses), drive=self.drive,
+                      crosstalk=self.crosstalk)
         t_prev = 0.0
         for t0, t1, group in windows:
             self._quasi_static(run, t_prev, t0)

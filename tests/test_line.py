@@ -80,3 +80,16 @@ def test_suction_beyond_the_critical_pressure_snaps_every_on_dot(dots):
     assert run.chamber.pressure_at(t_snap) - deep.atmosphere_pressure == pytest.approx(-pcr, rel=0.02)
     run = _line(dots, 0.1, chamber=shallow).simulate([], valves, 0.5, np.ones(6, bool))
     assert run.final_on.all()
+
+
+def test_the_run_reports_states_currents_and_fields_over_time(dots):
+    line = _line(dots, 1.3, 0.02)
+    run = _erase(line)
+    t_snap = run.snaps[0][0]
+    assert run.states_at(t_snap - 1e-6)[0] and not run.states_at(t_snap)[0]
+    i = run.coil_currents([0.5e-3, 1.1e-3, 1.3e-3])
+    assert i[0, 0] == 0.0 and i[2, 0] < i[1, 0] < 0.0       # the erase pulse rises (down)
+    assert np.all(i[:, 1:] == 0.0)
+    b = run.dot_fields([1.3e-3])[0]
+    assert b[0] == pytest.approx(line.crosstalk[0, 0] * i[2, 0])
+    assert b[1] == pytest.approx(line.crosstalk[1, 0] * i[2, 0])
