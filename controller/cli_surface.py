@@ -73,6 +73,8 @@ def register(sub, parser_class):
                    "mesh (YAML); default: shipped")
     b.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
     b.add_argument("--dask", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
+    b.add_argument("--retry-failed", action="store_true",
+                   help="also recompute the designs whose records list a failure")
     b.set_defaults(run=run_build)
     i = ssub.add_parser("info", help="print what a surface file holds")
     i.add_argument("file", nargs="?", help="surface file (default: the shipped one)")
@@ -118,7 +120,7 @@ def run_build(args):
     try:
         computed = build_surface(args.out, grid, cfg.material, cfg.mesh, workers=args.workers,
                                  dask_address=args.dask, command=build_command(grid, args.config),
-                                 progress=stderr_progress)
+                                 progress=stderr_progress, retry_failed=args.retry_failed)
     except KeyboardInterrupt:
         print(f"braille-sim: interrupted; every finished design is saved in {args.out}: rerun "
               "the same command to compute the rest", file=sys.stderr)

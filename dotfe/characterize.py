@@ -11,17 +11,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dotfe.continuation import ContinuationFailure
+from dotfe.continuation import ContinuationFailure, TraceOptions
 from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.dynamics import natural_frequency
-from dotfe.fabrication import fabricate
-from dotfe.loading import critical_load, pressurize
+from dotfe.fabrication import NoBump, fabricate
+from dotfe.loading import SurfaceInstability, critical_load, pressurize
 from dotfe.reading import blocking_force
 from dotfe.stability import min_pole_stretch
 
 from cell.spec import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN  # noqa: F401
 
 SCHEMA = "braille-sim/dot-characterization/1"
+
+# how a failed step is retried: four times finer continuation, more Newton iterations
+CAREFUL_FABRICATION = {"steps": 64, "newton_iterations": 40}
+CAREFUL_TRACE = {"opts": TraceOptions(ds=0.025, ds_max=0.1, max_steps=1600)}
 
 
 @dataclass
@@ -59,6 +63,7 @@ class Characterization:
     pole_stretch_min_writing: float = None
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
+    retried: list = field(default_factory=list)   # steps that failed once and passed carefully
     seconds: dict = field(default_factory=dict)
 
     @property
@@ -114,17 +119,30 @@ class _Run:
     def __init__(self, result, progress):
         self.result, self.progress = result, progress
 
-    def __call__(self, name, fn, *args, **kwargs):
+    def __call__(self, name, fn, *args, careful=None, **kwargs):
+        """fn(*args, **kwargs); where it fails and ``careful`` (extra keyword arguments) is
+        given, once more with those: finer continuation steps, more Newton iterations. A step
+        that passes first time is untouched, so its numbers do not depend on the retry."""
         if self.progress:
             self.progress(name)
         t0 = time.perf_counter()
         try:
             return fn(*args, **kwargs)
         except (ContinuationFailure, FloatingPointError, RuntimeError) as err:
-            self.result.failures.append(f"{name}: {err}")
-            return None
+            # a surface mode or a plate that makes no bump is physics: finer steps won't help
+            if careful is None or isinstance(err, (SurfaceInstability, NoBump)):
+                self.result.failures.append(f"{name}: {err}")
+                return None
+            first = err
         finally:
             self.result.seconds[name] = round(time.perf_counter() - t0, 3)
+        try:
+            out = fn(*args, **{**kwargs, **careful})
+            self.result.retried.append(f"{name}: {first}")
+            return out
+        except (ContinuationFailure, FloatingPointError, RuntimeError) as err:
+            self.result.failures.append(f"{name}: {err} (and first: {first})")
+            return None
 
 
 def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
@@ -135,7 +153,7 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     res = Characterization(design.thickness * 1e3, design.prestretch, design.diameter * 1e3,
                            mesh.elements_through_thickness, mesh.elements_along_radius(design))
     run = _Run(res, progress)
-    fab = run("fabrication", fabricate, design, material, mesh)
+    fab = run("fabrication", fabricate, design, material, mesh, careful=CAREFUL_FABRICATION)
     if fab is None:
         return res
     res.height_mid_mm, res.height_top_mm = (round(h * 1e3, 6) for h in fab.heights())
@@ -147,11 +165,11 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     freq = run("natural_frequency", natural_frequency, fab)
     res.natural_frequency_Hz = None if freq is None else round(freq, 3)
 
-    snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure")
+    snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure", careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_pressure_kPa = round(snap.critical_load / 1e3, 5)
         res.folds += [dict(step="pressure", load=f.load, kind=f.kind) for f in snap.folds]
-    snap = run("critical_field", critical_load, fab, fab.u_on, "field")
+    snap = run("critical_field", critical_load, fab, fab.u_on, "field", careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_field_mT = round(snap.critical_load * 1e3, 4)
         upto = int(np.argmax(snap.loads)) + 1
@@ -160,10 +178,11 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         res.field_path_field_mT = [round(float(b) * 1e3, 4) for b in snap.loads]
         res.field_path_pole_mm = _mm(snap.pole)
         res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]
-    snap = run("critical_field_off_to_on", critical_load, fab, fab.u_off, "field")
+    snap = run("critical_field_off_to_on", critical_load, fab, fab.u_off, "field",
+               careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_field_off_to_on_mT = round(snap.critical_load * 1e3, 4)
-    ind = run("blocking_force", blocking_force, fab, fab.u_on)
+    ind = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
     if ind is not None:
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
         res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
@@ -194,12 +213,14 @@ def _pressure_levels(run, fab, res, levels_kPa):
             continue
         res.height_sweep_pressure_kPa.append(p)
         res.height_sweep_top_mm.append(round(fab.heights(u)[1] * 1e3, 6))
-        snap = run(f"critical_field at {p:g} kPa", critical_load, fab, u, "field", p * 1e3)
+        snap = run(f"critical_field at {p:g} kPa", critical_load, fab, u, "field", p * 1e3,
+                   careful=CAREFUL_TRACE)
         if snap is not None:
             res.field_sweep_pressure_kPa.append(p)
             res.field_sweep_critical_field_mT.append(round(snap.critical_load * 1e3, 4))
         if p > 0:
-            ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3)
+            ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3,
+                      careful=CAREFUL_TRACE)
             if ind is not None:
                 res.force_sweep_pressure_kPa.append(p)
                 res.force_sweep_blocking_force_mN.append(round(ind.blocking_force * 1e3, 4))

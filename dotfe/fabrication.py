@@ -11,10 +11,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dotfe.continuation import ContinuationFailure, Problem, newton, step_parameter
+from dotfe.continuation import ContinuationFailure, NewtonOptions, Problem, newton, step_parameter
 from dotfe.mesh import build_plate_mesh
 from dotfe.model import DotModel
 from dotfe.stability import critical_mode
+
+
+class NoBump(ContinuationFailure):
+    """The push converged, but not to a usable bump: a result, not a numerical failure."""
 
 
 @dataclass
@@ -118,38 +122,43 @@ def _check_buckles(design):
             f"strain {onset:.3g} (thin-plate theory)")
 
 
-def fabricate(design, material, mesh_spec, steps=16):
-    """Run the fabrication step; returns a ``Fabricated`` on the flat reference, in the ON state."""
+def fabricate(design, material, mesh_spec, steps=16, newton_iterations=14):
+    """Run the fabrication step; returns a ``Fabricated`` on the flat reference, in the ON state.
+
+    ``steps`` and ``newton_iterations`` set how carefully the push is stepped and the transfer
+    to the flat reference converged (``characterize`` retries a failed run more carefully)."""
     _check_buckles(design)
     w0 = mesh_spec.imperfection_ratio * design.thickness
     imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
     problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
     # enter the buckling in small steps: half the thin-plate onset strain
     first = 0.5 * buckling_onset_strain(design) / design.edge_compression_strain
-    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, first=first)
+    opts = NewtonOptions(max_iterations=newton_iterations)
+    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, first=first,
+                       opts=opts)
     # carry the current positions to the flat reference: u_flat = x - X_flat at every dof location
     flat = DotModel(build_plate_mesh(design, mesh_spec), material)
     plate = flat.plate
     lift = np.zeros(flat.ndofs)
     lift[plate.z_dofs] = imperfect.plate.basis.doflocs[1, plate.z_dofs] - plate.locations[1]
     held = clamped_problem(flat, design, _elastic(flat), fraction=1.0)
-    u_flat, _ = newton(held, u + lift, 0.0)
+    u_flat, _ = newton(held, u + lift, 0.0, opts)
     fab = Fabricated(design, material, mesh_spec, flat, u_flat)
     if fab.pole_deflection(u_flat) < 0:
-        fab.u_on, _ = newton(held, mirror_state(plate, u_flat), 0.0)
+        fab.u_on, _ = newton(held, mirror_state(plate, u_flat), 0.0, opts)
     ev, participation = critical_mode(held, fab.u_on, 0.0)
     if ev <= 0:
-        raise ContinuationFailure(
+        raise NoBump(
             f"the fabricated shell is unstable (tangent eigenvalue {ev:.3g}, mode participation "
             f"{participation:.2f}): not a usable bump")
     pole = fab.pole_deflection(fab.u_on)
     peak = float(np.max(np.abs(fab.u_on[plate.z_dofs])))
     if pole < 0.5 * w0 + 0.05 * design.thickness:
         if peak > 0.5 * design.thickness:   # buckled, but not into one bump
-            raise ContinuationFailure(
+            raise NoBump(
                 f"the plate buckled into a higher mode, not one bump (pole rise "
                 f"{pole * 1e3:.4f} mm, largest rise {peak * 1e3:.4f} mm)")
-        raise ContinuationFailure(
+        raise NoBump(
             f"the plate did not buckle: pole rise {pole * 1e3:.4f} mm "
             f"at prestretch {design.prestretch:g}")
     return fab

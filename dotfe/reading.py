@@ -117,8 +117,9 @@ class _Indenter:
         return R, K, dR
 
 
-def blocking_force(fab, u_start, pressure=0.0):
-    """Press the ON state ``u_start`` (equilibrated at ``pressure``) until it snaps."""
+def blocking_force(fab, u_start, pressure=0.0, opts=None):
+    """Press the ON state ``u_start`` (equilibrated at ``pressure``) until it snaps; ``opts``
+    (TraceOptions) for the continuation."""
     ind = _Indenter(fab, pressure)
     t, E = fab.design.thickness, fab.material.youngs_modulus
     base = fab.clamped_problem(ind.shell)
@@ -131,7 +132,7 @@ def blocking_force(fab, u_start, pressure=0.0):
     U0 = np.append(u_start, np.max(z_top) - g0)
     # on the ramp the first contact is a degenerate (g^2) root: Newton converges linearly there
     U0, _ = newton(problem, U0, touch, NewtonOptions(max_iterations=60))
-    snap = trace_snap(fab, problem, U0, touch, unload=SNAP_FORCE_DROP, ends_flat=True)
+    snap = trace_snap(fab, problem, U0, touch, opts=opts, unload=SNAP_FORCE_DROP, ends_flat=True)
     z = np.array([p.u[ind.n] for p in snap.path])
     blocking = max(float(snap.loads.max()), max((f.load for f in snap.folds), default=0.0))
     return IndentationResult(blocking, z[0] - z, snap.loads, snap.folds, snap.path)

@@ -68,6 +68,8 @@ def design_record(point, material, mesh, fractions):
                   field_path_field_mT=res.field_path_field_mT,
                   field_path_pole_mm=res.field_path_pole_mm)
     record.update(_pressure_arrays(res, fractions))
+    if res.retried:
+        record["retried"] = list(res.retried)      # steps that passed on a careful second try
     return record
 
 
@@ -187,19 +189,21 @@ class _Engine:
 
 
 def build_surface(path, grid, material, mesh, workers=1, dask_address=None, command=None,
-                  progress=None, on_saved=None):
+                  progress=None, on_saved=None, retry_failed=False):
     """Compute every missing design of ``grid`` into the surface file ``path``.
 
     Returns the number of designs computed in this call. ``on_saved(record)`` runs after each
-    design is written (the tests interrupt a build there).
+    design is written (the tests interrupt a build there). ``retry_failed`` also recomputes
+    every design whose record lists a failure (after the FE has learnt to retry a step).
     """
     grid = grid if isinstance(grid, SurfaceGrid) else SurfaceGrid(**grid)
     say = progress or (lambda text: None)
     payload = _resume(path, new_payload(grid, material, mesh, command or build_command(grid)), say)
     index = {design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]): i
              for i, r in enumerate(payload["designs"])}
-    todo = _order([p for p in grid.points()
-                   if payload["designs"][index[design_key(*p)]]["status"] == "missing"])
+    def wanted(record):
+        return record["status"] == "missing" or (retry_failed and record.get("failures"))
+    todo = _order([p for p in grid.points() if wanted(payload["designs"][index[design_key(*p)]])])
     total, done0 = len(index), len(index) - len(todo)
     say(f"{path}: {total} designs, {done0} already computed, {len(todo)} to go")
     if not todo:

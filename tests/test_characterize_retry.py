@@ -1,0 +1,50 @@
+"""A failed FE step is retried once, more carefully; physics outcomes are not retried."""
+from dotfe.characterize import Characterization, _Run
+from dotfe.continuation import ContinuationFailure
+from dotfe.loading import SurfaceInstability
+
+
+def _result():
+    return Characterization(0.2, 0.15, 1.45, 6, 26)
+
+
+def test_a_failed_step_passes_on_the_careful_retry_and_says_so():
+    res, calls = _result(), []
+
+    def step(fine=False):
+        calls.append(fine)
+        if not fine:
+            raise ContinuationFailure("path stalled")
+        return 42
+
+    assert _Run(res, None)("trace", step, careful={"fine": True}) == 42
+    assert calls == [False, True] and res.failures == []
+    assert res.retried == ["trace: path stalled"]
+
+
+def test_a_step_that_passes_first_is_not_rerun():
+    res, calls = _result(), []
+    assert _Run(res, None)("trace", lambda fine=False: calls.append(fine) or 1,
+                           careful={"fine": True}) == 1
+    assert calls == [False] and res.retried == []
+
+
+def test_a_surface_instability_is_recorded_not_retried():
+    res, calls = _result(), []
+
+    def step(fine=False):
+        calls.append(fine)
+        raise SurfaceInstability("face mode")
+
+    assert _Run(res, None)("critical_field", step, careful={"fine": True}) is None
+    assert calls == [False] and res.failures == ["critical_field: face mode"]
+
+
+def test_both_reasons_are_kept_when_the_retry_fails_too():
+    res = _result()
+
+    def step(fine=False):
+        raise ContinuationFailure("fine" if fine else "coarse")
+
+    assert _Run(res, None)("trace", step, careful={"fine": True}) is None
+    assert res.failures == ["trace: fine (and first: coarse)"]
