@@ -85,6 +85,8 @@ def register(sub, parser_class):
     c.add_argument("file", nargs="?", help="surface file (default: the shipped one)")
     c.add_argument("--points", type=int, default=8, metavar="N",
                    help="cell centres to check, spread over the grid (default 8)")
+    c.add_argument("--min-thickness-mm", type=float, default=0.0,
+                   help="check only cells of thicker plates (thin ones are slow to compute)")
     c.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
     c.set_defaults(run=run_check)
     d = sub.add_parser("design", help="the feasible design region of a dot, with and without "
@@ -145,7 +147,7 @@ def run_check(args):
     from dotfe.surface_build import stderr_progress
     from dotfe.surface_check import cell_centres, interpolation_errors
     surface = ResponseSurface.load(args.file)
-    centres = cell_centres(surface)
+    centres = [c for c in cell_centres(surface) if c[0] >= args.min_thickness_mm]
     if not centres or args.points < 1:
         raise ValueError("no grid cell with four computed corners to check" if not centres
                          else "--points must be at least 1")

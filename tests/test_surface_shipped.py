@@ -1,0 +1,60 @@
+"""The shipped response surface: it loads and verifies, it is what this code computes, and its
+interpolation error at off-grid designs, measured against fresh FE runs."""
+import pytest
+
+from cell.surface import ResponseSurface, default_surface_path
+from dotfe.surface_build import design_record
+from dotfe.surface_check import compare, surface_config
+
+# `braille-sim surface check --points 10 --min-thickness-mm 0.1` on the shipped surface measured
+# at (t, lambda) = (0.1625 mm, 0.1625): h 0.23 %, P_cr 0.06 %, B_c 3.96 %, F 1.07 % (worst over
+# the pressure levels); over its ten cell centres up to 1.5 / 4.0 / 35.6 / 5.0 % (README). The
+# test allows a little more than that cell's figures.
+INTERPOLATION_POINT = (0.1625, 0.1625, 1.45)
+INTERPOLATION_BOUND = {"height": 0.005, "critical_pressure": 0.005, "critical_field": 0.05,
+                       "blocking_force": 0.02}
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return ResponseSurface.load(default_surface_path())
+
+
+def test_shipped_surface_loads_verifies_and_covers_the_paper_grid(shipped):
+    summary = shipped.summary()
+    assert summary["made_by"]["command"].startswith("braille-sim surface build")
+    assert summary["designs"]["missing"] == 0
+    # the paper's grid (t = 0.025 to 0.325 mm, lambda = 0.05 to 0.2), extended in t
+    assert shipped.grid.thickness_mm[0] <= 0.025 and shipped.grid.thickness_mm[-1] >= 0.325
+    assert shipped.grid.prestretch[0] <= 0.05 and shipped.grid.prestretch[-1] >= 0.2
+    dot = shipped.dot(0.2, 0.15)
+    # the default design as `braille-sim dot` computes it (README: h 0.4219 mm, B_c 691.9 mT)
+    assert dot.height == pytest.approx(0.4219e-3, abs=1e-7)
+    assert dot.critical_field(0.0) == pytest.approx(0.6919, abs=1e-4)
+
+
+def test_shipped_surface_matches_the_configuration_it_records(shipped):
+    material, mesh = surface_config(shipped)
+    from controller.config import load_config
+    cfg = load_config()
+    assert (material, mesh) == (cfg.material, cfg.mesh)
+
+
+@pytest.mark.slow
+def test_rebuilding_a_grid_point_reproduces_the_shipped_record(shipped):
+    point = (0.2, 0.15, 1.45)
+    material, mesh = surface_config(shipped)
+    fresh = design_record(point, material, mesh, shipped.grid.pressure_fraction)
+    stored = shipped.record(*point)
+    for key, value in stored.items():
+        assert fresh[key] == value, key
+
+
+@pytest.mark.slow
+def test_interpolation_error_at_a_cell_centre(shipped):
+    # the centre of a cell is where multilinear interpolation is worst
+    material, mesh = surface_config(shipped)
+    errors = compare(shipped, design_record(INTERPOLATION_POINT, material, mesh,
+                                            shipped.grid.pressure_fraction))
+    for name, bound in INTERPOLATION_BOUND.items():
+        assert errors[name] <= bound, (name, errors[name])
