@@ -91,14 +91,15 @@ class CoreSolution:
         self.basis, self.a, self.current, self.inductance = basis, a, current, inductance
 
     def _potential(self, rho, z):
-        """A at points; zero beyond the far boundary (where the model puts it)."""
+        """A at points (shape of rho); zero beyond the far boundary (where the model puts it)."""
+        shape = np.shape(rho)
         rho, z = np.ravel(rho), np.ravel(z)
         p = self.basis.mesh.p
         inside = ((rho < p[0].max()) & (z > p[1].min()) & (z < p[1].max()))
         out = np.zeros(rho.size)
         if inside.any():
             out[inside] = self.basis.probes(np.vstack([rho[inside], z[inside]])) @ self.a
-        return out
+        return out.reshape(shape)
 
     def field_per_ampere(self, rho, z, current=1.0, h=2e-6):
         """(B_rho, B_z) by central differences of A (h = 2 um) at points off the axis."""

@@ -41,6 +41,13 @@ def test_unit_permeability_core_is_the_air_core_coil():
     l_exact = air_core_inductance(g.inner_radius, g.outer_radius, g.length,
                                   coil_properties(g).turns)
     assert solution.inductance == pytest.approx(l_exact, rel=5e-3)
+    # points given as a 2-D array (the footprint quadrature of the crosstalk matrix) give the
+    # same field as the same points flat (this once failed to broadcast)
+    grid_rho, grid_z = np.meshgrid(np.linspace(0.1e-3, 3e-3, 4), [g.gap_to_dot, 2 * g.gap_to_dot])
+    b_grid = solution.field_per_ampere(grid_rho, grid_z)
+    b_flat = solution.field_per_ampere(grid_rho.ravel(), grid_z.ravel())
+    for a, b in zip(b_grid, b_flat):
+        assert a.shape == grid_rho.shape and np.array_equal(a.ravel(), b)
 
 
 @pytest.mark.slow
