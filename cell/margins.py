@@ -124,7 +124,10 @@ class Margins:
 
     @property
     def works(self):
-        return self.erase.worst > 0 and self.set.worst > 0 and self.read_window_kPa is not None
+        """Every dot's thresholds known and every static margin positive, and a read window."""
+        known = self.erase.unknown == 0 and self.set.unknown == 0
+        return (known and self.erase.worst > 0 and self.set.worst > 0
+                and self.read_window_kPa is not None)
 
     def to_dict(self):
         d = asdict(self)
@@ -133,6 +136,10 @@ class Margins:
 
 
 def _binding(erase, set_, window):
+    for phase, m in (("erase", erase), ("set", set_)):
+        if m.unknown:
+            return (f"{phase}: {m.unknown} dots' thresholds are unknown at {m.pressure_kPa:g} kPa "
+                    "(the surface lacks that level), so the device cannot be shown to work")
     names = [("erase: a selected dot does not switch", erase.selected),
              ("erase: crosstalk snaps an unselected dot", erase.unselected),
              ("erase: suction alone snaps dots", erase.pressure),

@@ -40,3 +40,12 @@ def test_margins_command_explains_the_verdict(small_surface, tmp_path, capsys):
     verdict = out.strip().splitlines()[-1]
     assert verdict.startswith("THE DEVICE")
     assert (code == 0) == verdict.startswith("THE DEVICE WORKS")
+
+
+def test_unknown_thresholds_mean_the_device_is_not_shown_to_work():
+    from cell.margins import Margins, PhaseMargins, _binding
+    good = PhaseMargins(0, -40.0, 400.0, 300.0, 0.1, 0.3, 0.9, 0.2)
+    blind = PhaseMargins(3, -40.0, 400.0, 300.0, 0.1, 0.3, 0.9, 0.2)
+    assert Margins(good, good, 1.0, 4.4, 1.0, (5.0, 40.0), {}, "").works
+    assert not Margins(blind, good, 1.0, 4.4, 1.0, (5.0, 40.0), {}, "").works
+    assert "3 dots' thresholds are unknown" in _binding(blind, good, (5.0, 40.0))
