@@ -12,10 +12,7 @@ import numpy as np
 
 from cell.snap import SnapModel
 from cell.surface import SurfaceRangeError
-
-
-def _unit(name):
-    return {"unit": name}
+from coils.config import _unit
 
 
 @dataclass(frozen=True)
@@ -149,7 +146,16 @@ class DotArray:
                              "for some dot of the line (a pressure level the FE could not do)")
         return force
 
-    def equivalent_pressure_field(self, pressure, direction):
-        """The pressure's pull toward the other state, in units of each dot's B_c(0)."""
-        b0 = self.critical_field(0.0, direction)
-        return 1.0 - np.nan_to_num(self.critical_field(pressure, direction), nan=2.0 * b0) / b0
+    @property
+    def critical_field_at_rest(self):
+        """B_c (T) at dP = 0, the same both ways (mirror): the unit of the snap's drive."""
+        if getattr(self, "_b0", None) is None:
+            self._b0 = self.critical_field(0.0)
+        return self._b0
+
+    def pressure_drive(self, pressure):
+        """The pressure's drive toward OFF in units of B_c(0), per dot: the mean of the two
+        directions' tables (equal where B_c is linear in dP); 0 where a table lacks it."""
+        down = self.critical_field(pressure, "on_to_off")
+        up = self.critical_field(pressure, "off_to_on")
+        return np.nan_to_num((up - down) / (2 * self.critical_field_at_rest), nan=0.0)

@@ -168,7 +168,7 @@ class Line:
         snap = self.dots.snap
         dt = snap.time_step()
         t = t0 + np.arange(int(np.ceil((t1 - t0) / dt)) + 1) * dt
-        b0 = self.dots.critical_field(0.0)
+        b0 = self.dots.critical_field_at_rest
         i_peak = self.drive.voltage / self.drive.resistance
         # the dots a pulse can move at all (its field bound above a fraction of their B_c)
         reach = [np.nonzero(np.abs(self.crosstalk[:, p.coil]) * i_peak
@@ -187,7 +187,7 @@ class Line:
             field[i0:i1, cols] += np.outer(current, self.crosstalk[rows, p.coil])
         # the chamber moves over tens of ms: its pressure is constant over a window of ~1 ms
         dp = float(run.chamber.pressure_at(t0)) - self.chamber.atmosphere_pressure
-        beta_p = self._pressure_drive(dp)[active]
+        beta_p = self.dots.pressure_drive(dp)[active]
         beta = -field / b0[active] + beta_p
         on = run.final_on[active]
         sub = snap.subset(active)
@@ -204,15 +204,6 @@ class Line:
                 run.final_on[d] = is_on
                 run.snaps.append((float(when), int(d), "off_to_on" if is_on else "on_to_off",
                                   "field"))
-
-    def _pressure_drive(self, dp):
-        """The pressure's drive toward OFF in units of B_c(0), per dot: the mean of the two
-        directions' tables (equal where B_c is linear in dP)."""
-        dots = self.dots
-        b0 = dots.critical_field(0.0)
-        down = dots.critical_field(dp, "on_to_off")
-        up = dots.critical_field(dp, "off_to_on")
-        return np.nan_to_num((up - down) / (2 * b0), nan=0.0)
 
     def read(self, on, read_pressure, finger_force):
         """Dots an ON-state finger press of ``finger_force`` (N) erases at ``read_pressure``."""

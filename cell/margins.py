@@ -18,6 +18,7 @@ pressures where every ON dot's blocking force exceeds the finger's force and no 
 up (dP < P_cr). The best operating point maximizes the worst of the margins over the two
 pressures and the pulse amplitude (as a fraction of the full rail current).
 """
+import dataclasses
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -181,10 +182,9 @@ def min_pulse_width(dots, drive, own_field_per_ampere, pressure, direction="on_t
                     lo=0.5e-6, hi=2e-3, iterations=24):
     """Shortest full-rail pulse (s) that snaps dot 0 at chamber pressure dP (Pa), or None."""
     snap = dots.snap.subset([0])
-    b0 = dots.critical_field(0.0)[0]
+    b0 = dots.critical_field_at_rest[0]
     sign = 1.0 if direction == "on_to_off" else -1.0    # toward OFF is field down
-    from cell.line import Line
-    beta_p = Line(dots, np.eye(len(dots)), drive, None)._pressure_drive(pressure)[0]
+    beta_p = dots.pressure_drive(pressure)[0]
     start = np.array([0.0 if direction == "on_to_off" else 2.0])
     x0 = snap.equilibrium(np.array([beta_p]), start.astype(int))
     if np.isnan(x0[0]):
@@ -217,8 +217,8 @@ def device_margins(line, config, monte_carlo_lines=20):
                          limits.max_simultaneous_coils)
     scatter = config.cell.scatter
     lines = [DotArray.scattered(line.surface, config.dot, len(line.dots),
-                                type(scatter)(scatter.thickness_std, scatter.prestretch_std,
-                                              scatter.seed + 1000 + m), config.cell.dynamics)
+                                dataclasses.replace(scatter, seed=scatter.seed + 1000 + m),
+                                config.cell.dynamics)
              for m in range(monte_carlo_lines)]
     y = write_yield(lines, k, full, chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure,
                     limits.max_simultaneous_coils)

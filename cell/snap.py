@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-REFERENCE_DENSITY = 1000.0   # kg/m^3, the density of the surface's natural frequencies
+from cell.surface_file import REFERENCE_DENSITY
+
 STEPS_PER_PERIOD = 40        # explicit integration: 40 steps per natural period (error < 1e-3)
 
 

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 SCHEMA = "braille-sim/response-surface/1"
+REFERENCE_DENSITY = 1000.0   # kg/m^3: natural_frequency_Hz is stored at this density
 STATUSES = ("done", "failed", "missing")
 
 # units of every per-design quantity (the names carry them too)
@@ -43,12 +44,22 @@ class SurfaceFileError(ValueError):
     """A surface file that cannot be used; the message is one line naming the problem."""
 
 
+def grid_steps(start, stop, step):
+    """start, start + step, ... up to stop included (to 1e-6), as floats."""
+    return tuple(float(v) for v in np.round(np.arange(start, stop + step / 2, step), 6))
+
+
 @dataclass(frozen=True)
 class SurfaceGrid:
     """The designs of a surface: every (D, t, lambda) combination, and the pressure levels at
-    which each is characterized, as fractions of its own critical pressure."""
-    thickness_mm: tuple
-    prestretch: tuple
+    which each is characterized, as fractions of its own critical pressure.
+
+    The defaults are the paper's design grid (section 3.2, Figures 3-4: t = 0.025 to 0.325 mm by
+    0.025, lambda = 0.05 to 0.2 by 0.025, D = 1.45 mm), extended to t = 0.4 mm because this
+    model's feasible region at dP = 0 reaches the paper's thickest plate (its critical field is
+    higher than the paper's 3D one and falls with t beyond t = 0.2 mm)."""
+    thickness_mm: tuple = grid_steps(0.025, 0.4, 0.025)
+    prestretch: tuple = grid_steps(0.05, 0.2, 0.025)
     diameter_mm: tuple = (1.45,)
     pressure_levels: int = 5
 

@@ -1,25 +1,17 @@
 """``braille-sim surface build|info`` and ``braille-sim design``: response surfaces and the
 design space of a dot."""
 import argparse
+import dataclasses
 import json
 import sys
 
 import numpy as np
 import yaml
 
+from cell.surface_file import SurfaceGrid, grid_steps
 from controller.config import ConfigError, load_config
 
-# the paper's design grid (section 3.2 and Figures 3-4): t = 0.025 to 0.325 mm by 0.025,
-# lambda = 0.05 to 0.2 by 0.025, D = 1.45 mm; extended here to t = 0.4 mm, because this model's
-# feasible region at dP = 0 reaches the paper's thickest plate (its critical field is higher
-# than the paper's 3D one, and falls with t beyond t = 0.2 mm)
-DEFAULT_GRID = {
-    "thickness_mm": tuple(np.round(np.arange(0.025, 0.40001, 0.025), 6)),
-    "prestretch": tuple(np.round(np.arange(0.05, 0.20001, 0.025), 6)),
-    "diameter_mm": (1.45,),
-    "pressure_levels": 5,
-}
-GRID_KEYS = tuple(DEFAULT_GRID)
+GRID_KEYS = tuple(f.name for f in dataclasses.fields(SurfaceGrid))   # defaults: SurfaceGrid
 
 
 def value_list(name):
@@ -30,7 +22,7 @@ def value_list(name):
                 start, stop, step = (float(x) for x in text.split(":"))
                 if step <= 0 or stop < start:
                     raise ValueError
-                return tuple(np.round(np.arange(start, stop + step / 2, step), 6))
+                return grid_steps(start, stop, step)
             return tuple(float(x) for x in text.split(",") if x.strip())
         except ValueError:
             raise argparse.ArgumentTypeError(
@@ -101,7 +93,7 @@ def register(sub, parser_class):
 
 
 def _grid_from_args(args):
-    grid = dict(DEFAULT_GRID)
+    grid = {}
     if args.grid:
         grid.update(load_grid(args.grid))
     for key in GRID_KEYS:
@@ -112,7 +104,6 @@ def _grid_from_args(args):
 
 
 def run_build(args):
-    from cell.surface_file import SurfaceGrid
     from dotfe.surface_build import build_command, build_surface, stderr_progress
     if args.workers < 1:
         raise ValueError("--workers must be at least 1")

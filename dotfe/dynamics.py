@@ -12,9 +12,9 @@ import numpy as np
 import scipy.sparse.linalg as spla
 
 from dotfe import kinematics as kin
+from cell.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.assembly import CsrPattern
 
-REFERENCE_DENSITY = 1000.0   # kg/m^3: natural frequencies are stored at this density
 
 
 def mass_matrix(model, density=REFERENCE_DENSITY):

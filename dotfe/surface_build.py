@@ -151,7 +151,7 @@ def _order(points):
     return sorted(points, key=lambda p: (-p[0], p[1], p[2]))
 
 
-class _Engine:
+class Engine:
     """A local process pool, one process (workers = 1), or a Dask client: submit and collect."""
 
     def __init__(self, workers=1, dask_address=None):
@@ -210,7 +210,7 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
         write_surface(path, payload)
         return 0
     fractions = grid.pressure_fraction
-    engine, t0, failed = _Engine(workers, dask_address), time.perf_counter(), 0
+    engine, t0, failed = Engine(workers, dask_address), time.perf_counter(), 0
     cost_left = sum(_expected_cost(p) for p in todo)
     cost_done = 0.0
     try:

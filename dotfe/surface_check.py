@@ -12,7 +12,7 @@ from cell.surface import SurfaceRangeError
 from cell.surface_file import SurfaceGrid
 from controller.config import section_from_mapping
 from dotfe.design import Material, MeshSpec
-from dotfe.surface_build import _Engine, design_record
+from dotfe.surface_build import Engine, design_record
 
 SMALL_FIELD_MT = 20.0
 
@@ -76,7 +76,7 @@ def interpolation_errors(surface, points, workers=1, progress=None):
     """[(point, errors or None if the fresh FE failed)] for off-grid designs ``points``."""
     material, mesh = surface_config(surface)
     fractions = surface.grid.pressure_fraction
-    engine = _Engine(workers)
+    engine = Engine(workers)
     out = []
     try:
         for record in engine.run(design_record, [(p, material, mesh, fractions) for p in points]):
