@@ -70,7 +70,7 @@ class CoilGeometry:
 @dataclass(frozen=True)
 class CoreConfig:
     """An optional soft-magnetic core in the coil's bore, top flush with the coil's top face."""
-    enabled: bool = False
+    enabled: bool = True   # see default_device.yaml
     radius: float = field(default=0.28e-3, metadata=_unit("mm"))
     length: float = field(default=4.0e-3, metadata=_unit("mm"))
     # Initial relative permeability and saturation polarization of annealed low-carbon iron:
@@ -149,7 +149,7 @@ class LineLayoutConfig:
     dot_pitch: float = field(default=2.5e-3, metadata=_unit("mm"))
     cell_pitch: float = field(default=6.2e-3, metadata=_unit("mm"))
     line_pitch: float = field(default=10.0e-3, metadata=_unit("mm"))
-    cells_per_line: int = 20
+    cells_per_line: int = 40
     # Dot base diameter 1.45 mm (the paper, section 2; NLS 800: 1.44 mm).
     dot_diameter: float = field(default=1.45e-3, metadata=_unit("mm"))
     # How B_z is weighted over the dot's footprint: "slope" (the buckling mode's slope, the
@@ -200,7 +200,7 @@ class BatteryConfig:
 @dataclass(frozen=True)
 class SessionConfig:
     """A reading session: how often lines are refreshed and for how long."""
-    lines_per_minute: float = 6.0  # design choice: a line of 20 cells every 10 s
+    lines_per_minute: float = 6.0  # design choice: a 40-cell line every 10 s
     duration: float = field(default=4 * 3600.0, metadata=_unit("h"))
     # Thermal resistance coil -> ambient, for the steady rise under continuous refresh.
     # Design choice (order of a small wound part on a board; no datasheet for this coil).

@@ -100,37 +100,66 @@ def _add_power(sub):
     from coils.cli import register
     p = register(sub)
     p.add_argument("--config", metavar="FILE", help="device configuration (YAML); default: shipped")
-    p.add_argument("--write-pressure-kPa", type=_float, default=0.0,
-                   help="chamber pressure difference while writing (suction < 0) at which the "
-                        "dot's critical field is computed, when --critical-field-mT is not given")
+    p.add_argument("--write-pressure-kPa", type=_float, default=None,
+                   help="one chamber pressure difference (suction < 0) at which the dot's ON->OFF "
+                        "critical field is computed; default: the configured write phases, "
+                        "erase at the vacuum level and set at the supply level, the larger B_c")
     p.set_defaults(run=_run_power)
 
 
-def _dot_critical_field(cfg, pressure_kPa):
-    """The configured dot's ON->OFF critical field (T) at the write pressure: from the shipped
-    response surface when the design lies in its grid and its material and mesh are the
-    configuration's; otherwise from the dot model (a few seconds). Never a hand-set threshold."""
+def _write_phases(cfg, pressure_kPa):
+    """(direction, dP in Pa) of each write the coil must manage: the configured erase (ON->OFF
+    at the vacuum level) and set (OFF->ON at the supply level), or ON->OFF at one pressure."""
+    if pressure_kPa is not None:
+        return [("on_to_off", pressure_kPa * 1e3)]
+    chamber = cfg.cell.chamber
+    return [("on_to_off", chamber.vacuum_gauge_pressure), ("off_to_on", chamber.supply_gauge_pressure)]
+
+
+def _surface_critical_field(cfg, phases):
+    """The largest B_c (T) over the phases from the shipped response surface, or None when the
+    design, material or mesh is not the surface's (the reason is printed)."""
     from controller.config import section_to_mapping
     from cell.surface import ResponseSurface
     d = cfg.dot
     try:
         surface = ResponseSurface.load()
-        if (surface.payload["material"] == section_to_mapping(cfg.material)
-                and surface.payload["mesh"] == section_to_mapping(cfg.mesh)):
-            dot = surface.dot(d.thickness * 1e3, d.prestretch, d.diameter * 1e3)
-            field = dot.critical_field(pressure_kPa * 1e3, "on_to_off")
-            print(f"  ... critical field of the configured dot at dP = {pressure_kPa:g} kPa "
-                  f"from the response surface {surface.path.name}", file=sys.stderr, flush=True)
-            return field
+        if (surface.payload["material"] != section_to_mapping(cfg.material)
+                or surface.payload["mesh"] != section_to_mapping(cfg.mesh)):
+            print("  ... response surface not usable here (another material or mesh)",
+                  file=sys.stderr)
+            return None
+        dot = surface.dot(d.thickness * 1e3, d.prestretch, d.diameter * 1e3)
+        fields = [dot.critical_field(dP, direction) for direction, dP in phases]
     except ValueError as err:           # outside the grid, a failed neighbour, no surface
         print(f"  ... response surface not usable here ({err})", file=sys.stderr)
+        return None
+    print("  ... critical field of the configured dot " + ", ".join(
+        f"{dir_} at dP = {dP / 1e3:g} kPa: {1e3 * b:.1f} mT" for (dir_, dP), b in zip(phases, fields))
+        + f" (response surface {surface.path.name})", file=sys.stderr, flush=True)
+    return max(fields)
+
+
+def _dot_critical_field(cfg, pressure_kPa):
+    """The configured dot's critical field (T) for the write phases (the larger of erase and
+    set): from the shipped response surface when the design lies in its grid and its material
+    and mesh are the configuration's; otherwise from the dot model, using the mirror relation
+    B_c OFF->ON(+dP) = B_c ON->OFF(-dP). Never a hand-set threshold."""
+    phases = _write_phases(cfg, pressure_kPa)
+    field = _surface_critical_field(cfg, phases)
+    if field is not None:
+        return field
     from dotfe.fabrication import fabricate
     from dotfe.loading import critical_load, pressurize
-    print(f"  ... critical field of the configured dot at dP = {pressure_kPa:g} kPa (dotfe)",
-          file=sys.stderr, flush=True)
     fab = fabricate(cfg.dot, cfg.material, cfg.mesh)
-    u = pressurize(fab, fab.u_on, pressure_kPa * 1e3)
-    return critical_load(fab, u, "field", pressure_kPa * 1e3).critical_load
+    fields = []
+    for direction, dP in phases:
+        dP_on_to_off = dP if direction == "on_to_off" else -dP
+        print(f"  ... critical field of the configured dot, {direction} at dP = {dP / 1e3:g} kPa "
+              "(dotfe)", file=sys.stderr, flush=True)
+        u = pressurize(fab, fab.u_on, dP_on_to_off)
+        fields.append(critical_load(fab, u, "field", dP_on_to_off).critical_load)
+    return max(fields)
 
 
 def _run_power(args):
@@ -152,6 +181,8 @@ def build_parser():
     cli_surface.register(sub, _Parser)
     from controller import cli_cell
     cli_cell.register(sub)
+    from controller import cli_text
+    cli_text.register(sub)
     return parser
 
 

@@ -2,7 +2,11 @@
 #   [paper] Abbasi, Chen, Aymon, Reis, "Designing a braille reader using the snap buckling of
 #           bistable magnetic shells" (../shared/reference), sections 2, 3 and 5.
 dot:
-  thickness_mm: 0.2        # inside the paper's feasible box t in [0.1, 0.325] mm (Fig. 3e)
+  # t = 0.175 mm, lambda = 0.15: inside the paper's feasible box t in [0.1, 0.325] mm
+  # (Fig. 3e); chosen with `braille-sim margins` as a design that works with the cored coil
+  # and the chamber levels below (t = 0.2 mm does not: its B_c under -60 kPa lies beyond
+  # the surface's 0.9 P_cr table for many scattered dots, and the air coil is too weak)
+  thickness_mm: 0.175
   prestretch: 0.15         # [paper] section 3.3: lambda = 0.15 used with pneumatic loading
   diameter_mm: 1.45        # [paper] section 2: D in [1.4, 1.6] mm, model dot 1.45 mm
 material:
@@ -22,8 +26,8 @@ coils:
     gap_to_dot_mm: 0.3
     wire_awg: 40
     fill_factor: 0.55
-  core:
-    enabled: false
+  core:                    # a soft-iron core in the bore: 95 mT/A at the dot against 25 for air
+    enabled: true
     radius_mm: 0.28
     length_mm: 4.0
     relative_permeability: 1000.0
@@ -49,7 +53,7 @@ coils:
     dot_pitch_mm: 2.5
     cell_pitch_mm: 6.2
     line_pitch_mm: 10.0
-    cells_per_line: 20
+    cells_per_line: 40       # the common 40-cell display line
     dot_diameter_mm: 1.45
     weighting: slope
   limits:
@@ -83,7 +87,8 @@ cell:
     temperature_K: 293.15
     atmosphere_pressure_kPa: 101.325
     supply_gauge_pressure_kPa: 40.0    # read and set level; [paper] section 3.3, |dP| >= 40 kPa
-    vacuum_gauge_pressure_kPa: -60.0   # erase level; [paper] section 3.3, -60 kPa halves B_c
+    vacuum_gauge_pressure_kPa: -45.0   # erase level; [paper] section 3.3 (suction lowers B_c);
+                                       # -45 kPa keeps 15 % below the smallest scattered P_cr
     supply_valve:               # ISO 6358 sonic conductance and critical ratio: design choice,
       conductance_dm3_per_s_bar: 0.08  # order of miniature 2/2 solenoid valves
       critical_ratio: 0.4

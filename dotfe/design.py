@@ -26,7 +26,7 @@ def _positive(name, value, unit=""):
 @dataclass(frozen=True)
 class DotDesign:
     """Geometry of one dot: a plate of diameter (1 + prestretch) D, clamped and pushed in to D."""
-    thickness: float = field(default=0.2e-3, metadata={"unit": "mm"})
+    thickness: float = field(default=0.175e-3, metadata={"unit": "mm"})  # see default_device.yaml
     prestretch: float = 0.15  # lambda = Delta D / D (paper section 5.2 uses 0.15 for Fig. 4)
     diameter: float = field(default=1.45e-3, metadata={"unit": "mm"})  # paper section 2
 

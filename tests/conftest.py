@@ -8,7 +8,7 @@ from dotfe.fabrication import fabricate
 def default_dot():
     """The default design fabricated on a coarse mesh (4 x aspect 2): quick, and converged
     enough for the symmetry and balance checks, which hold at any mesh."""
-    return fabricate(DotDesign(), Material(), MeshSpec(4, 2.0))
+    return fabricate(DotDesign(thickness=0.2e-3), Material(), MeshSpec(4, 2.0))
 
 
 @pytest.fixture(scope="session")

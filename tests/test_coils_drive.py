@@ -6,14 +6,16 @@ import numpy as np
 import pytest
 
 from coils import spice
-from coils.config import BridgeConfig, CoilSystemConfig, SupplyConfig
+from coils.config import BridgeConfig, CoilSystemConfig, CoreConfig, SupplyConfig
 from coils.drive import PULSE_START, PulseLibrary, circuit_spec, simulate
 
 REASON = spice.ngspice_missing_reason()
 pytestmark = pytest.mark.skipif(REASON is not None, reason=REASON or "")
 
 R_COIL, L_COIL = 5.312, 35.6e-6
-CONFIG = CoilSystemConfig()
+# The air-core coil: a linear inductor, the circuit these closed forms describe (the cored
+# coil's saturating drive is tested in test_coils_nonlinear.py).
+CONFIG = CoilSystemConfig(core=CoreConfig(enabled=False))
 # A stiff rail (1 F, 1 mohm) and 1 ns gate edges: the circuit reduces to an RL step.
 STIFF = dataclasses.replace(
     CONFIG, supply=SupplyConfig(source_resistance=1e-3, bulk_capacitance=1.0, bulk_esr=1e-3),

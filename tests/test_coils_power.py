@@ -6,11 +6,16 @@ import pytest
 
 from coils import spice
 from coils.cli import register, run_power
-from coils.config import CoilSystemConfig
+from coils.config import CoilSystemConfig, CoreConfig
 from coils.power import worst_case_slots
 
 REASON = spice.ngspice_missing_reason()
 needs_ngspice = pytest.mark.skipif(REASON is not None, reason=REASON or "")
+
+
+# The air-core coil: a linear inductor, seconds per budget. The cored default needs its FE
+# flux-linkage table first (about 12 s per current), so its budget test is marked slow.
+AIR = CoilSystemConfig(core=CoreConfig(enabled=False))
 
 
 def test_worst_case_slots():
@@ -24,21 +29,23 @@ def _run(tmp_path, capsys, *argv, config=None):
     parser = argparse.ArgumentParser()
     register(parser.add_subparsers(dest="command"))
     args = parser.parse_args(["power", "--pulse-library", str(tmp_path / "lib"), *argv])
-    code = run_power(args, config or CoilSystemConfig())
+    code = run_power(args, config or AIR)
     return code, capsys.readouterr().out
 
 
 @needs_ngspice
-def test_power_json_is_consistent(tmp_path, capsys):
+@pytest.mark.parametrize("config", [AIR, pytest.param(CoilSystemConfig(), marks=pytest.mark.slow)],
+                         ids=["air", "cored-default"])
+def test_power_json_is_consistent(tmp_path, capsys, config):
     """One JSON object; energy per pulse covers the coil's copper loss (what is drawn is
     at least what is burnt, within the 1 % balance); the temperature rise is E / (m c)."""
-    code, out = _run(tmp_path, capsys, "--json", "--critical-field-mT", "50")
+    code, out = _run(tmp_path, capsys, "--json", "--critical-field-mT", "50", config=config)
     budget = json.loads(out)
     pulse, coil = budget["pulse"], budget["coil"]
     assert code == 0 and all(lim["pass"] for lim in budget["limits"])
     assert pulse["critical_field_mT"] == pytest.approx(50)
     assert pulse["energy_per_pulse_mJ"] > 0.99 * pulse["energy_dissipated_coil_mJ"]
-    assert pulse["peak_current_A"] <= CoilSystemConfig().supply.voltage / coil["resistance_ohm"]
+    assert pulse["peak_current_A"] <= config.supply.voltage / coil["resistance_ohm"]
     assert {lim["name"] for lim in budget["limits"]} >= {"supply current", "rail droop",
                                                        "coil temperature rise", "battery life"}
 

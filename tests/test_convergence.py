@@ -15,7 +15,7 @@ from dotfe.reading import blocking_force
 
 
 def _numbers(spec):
-    fab = fabricate(DotDesign(), Material(), spec)
+    fab = fabricate(DotDesign(thickness=0.2e-3), Material(), spec)
     return (fab.heights()[0], critical_load(fab, fab.u_on, "field").critical_load,
             blocking_force(fab, fab.u_on).blocking_force)
 

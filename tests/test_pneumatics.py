@@ -194,7 +194,8 @@ def test_bigger_conductance_switches_faster():
     fast_valve = ValveConfig(conductance=2 * C)
     fast = replace(base, supply_valve=fast_valve, vacuum_valve=fast_valve)
     slow_times, fast_times = switching_times(base), switching_times(fast)
-    assert slow_times.suction_gauge == -60e3 and slow_times.overpressure_gauge == 40e3
+    assert slow_times.suction_gauge == base.vacuum_gauge_pressure
+    assert slow_times.overpressure_gauge == base.supply_gauge_pressure
     assert fast_times.to_suction == pytest.approx(slow_times.to_suction / 2, rel=1e-3)
     assert fast_times.to_overpressure == pytest.approx(slow_times.to_overpressure / 2, rel=1e-3)
     assert slow_times.cycle == slow_times.to_suction + slow_times.to_overpressure
