@@ -183,6 +183,8 @@ def build_parser():
     cli_cell.register(sub)
     from controller import cli_text
     cli_text.register(sub)
+    from controller import cli_type
+    cli_type.register(sub)
     return parser
 
 

@@ -16,6 +16,7 @@ import yaml
 from cell.config import CellConfig
 from coils.config import CoilSystemConfig
 from dotfe.design import DotDesign, Material, MeshSpec
+from controller.firmware import FirmwareConfig
 from controller.units import SI_SCALE, from_si, to_si
 
 DEFAULT_CONFIG_NAME = "default_device.yaml"
@@ -33,6 +34,7 @@ class DeviceConfig:
     mesh: MeshSpec = dataclasses.field(default_factory=MeshSpec)
     coils: CoilSystemConfig = dataclasses.field(default_factory=CoilSystemConfig)
     cell: CellConfig = dataclasses.field(default_factory=CellConfig)
+    firmware: FirmwareConfig = dataclasses.field(default_factory=FirmwareConfig)
 
 
 def _unit_of(f):

@@ -106,3 +106,13 @@ cell:
     laminar_ratio: 0.999
   reading:
     finger_force_mN: 50.0       # [paper] section 2: a reading finger's force
+# firmware: the refresh state machine's timing and guards, design choices (controller/firmware.py)
+firmware:
+  tick_us: 50.0                 # a 20 kHz control loop
+  sensor_period_ms: 1.0         # a 1 kHz chamber pressure sensor
+  sensor_resolution_kPa: 0.1
+  settle_band_kPa: 1.0          # settled: samples within this of the level
+  settle_samples: 3             # ... this many in a row
+  settle_timeout_s: 0.5         # a chamber that does not settle by then is a fault
+  crosstalk_guard: 0.5          # an unselected dot may get this fraction of the smallest B_c
+  field_guard: 0.0              # a selected dot gets the largest B_c times (1 + this)

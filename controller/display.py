@@ -1,0 +1,146 @@
+"""The simulated display: a line, its firmware, and what it shows. The facade of the main job.
+
+    display = Display.build()                       # the shipped device (about 20 s: coils, dots)
+    result = display.show_cells(cells)              # one refresh, verified
+    result.correct, result.refresh_time, result.energy
+
+Each refresh: the firmware plans the slots from what it believes is shown, runs its state
+machine against the chamber's pressure sensor, and the line simulator plays the valve commands
+and pulses it produced. ``model="stepped"`` is ``cell.line.Line.simulate`` (every pulse time
+stepped, the chamber integrated); ``model="slots"`` is ``cell.slot_model`` (the same snap model
+reduced to per-dot dynamic thresholds, for long texts). The firmware's belief and the refresh in
+progress survive a power loss (non-volatile memory); the dots keep their state (bistable).
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from controller import scheduler
+from controller.firmware import Firmware
+from controller.plant import ChamberPlant
+
+
+def cells_to_dots(cells, n_cells):
+    """ON state of every dot of a line from cell bitmasks (bit k-1 = dot k), blank-padded."""
+    if len(cells) > n_cells:
+        raise ValueError(f"{len(cells)} cells do not fit a line of {n_cells}")
+    padded = list(cells) + [0] * (n_cells - len(cells))
+    return np.array([(c >> k) & 1 for c in padded for k in range(6)], bool)
+
+
+def dots_to_cells(on):
+    on = np.asarray(on, bool).reshape(-1, 6)
+    return [int(sum(1 << k for k in range(6) if row[k])) for row in on]
+
+
+def dot_name(index):
+    """'cell 3 dot 5' for line dot index 16 (cells and dots counted from 1)."""
+    return f"cell {index // 6 + 1} dot {index % 6 + 1}"
+
+
+@dataclass
+class RefreshResult:
+    """One refresh: its plan, what the firmware did, and what the line ended showing."""
+    target_on: np.ndarray
+    initial_on: np.ndarray
+    final_on: np.ndarray
+    plan: object                   # firmware.Plan
+    record: object                 # firmware.Record
+    energy: float                  # J drawn from the rail by the refresh's pulses
+    peak_current_per_coil: float   # A
+    finger_erased: list = field(default_factory=list)   # dots a reading finger presses flat
+    run: object = None             # cell.line.LineRun (stepped model only)
+
+    @property
+    def wrong(self):
+        return np.nonzero(self.final_on != self.target_on)[0].tolist()
+
+    @property
+    def correct(self):
+        return not self.wrong and self.record.interrupted_at is None and not self.record.fault
+
+    @property
+    def refresh_time(self):
+        return self.record.end
+
+    @property
+    def peak_current(self):
+        return max((len(s[2]) for s in self.record.slots), default=0) * self.peak_current_per_coil
+
+
+class Display:
+    """A line and its firmware, and the state of both between refreshes."""
+
+    def __init__(self, config, line, slot_model):
+        self.config, self.line, self.slot_model = config, line, slot_model
+        self.firmware = Firmware(line, slot_model, config)
+        n = len(line.dots)
+        self.on = np.zeros(n, bool)                    # what the dots physically are
+        self.belief = np.full(n, scheduler.OFF)        # what the firmware believes (NVM)
+        self.pending = None                            # NVM: the target of a refresh in progress
+        self.clock = 0.0                               # device time (s)
+        self.gauge = 0.0                               # chamber pressure between refreshes (Pa)
+        self._chamber_cache = {}
+
+    @classmethod
+    def build(cls, config=None, surface=None, progress=None):
+        from cell.line import Line
+        from cell.slot_model import SlotModel
+        from controller.config import load_config
+        config = config or load_config()
+        say = progress or (lambda text: None)
+        say("building the line: coils' crosstalk and the scattered dots")
+        line = Line.build(config, surface)
+        say("the dots' dynamic thresholds for the write pulse")
+        return cls(config, line, SlotModel(line, config.coils.pulse.width))
+
+    @property
+    def cells_per_line(self):
+        return len(self.line.dots) // 6
+
+    def show_cells(self, cells, model="stepped", power_loss_at=None):
+        """Refresh the line to show ``cells`` (bitmasks, padded with blanks)."""
+        return self.refresh(cells_to_dots(cells, self.cells_per_line), model, power_loss_at)
+
+    def refresh(self, target_on, model="stepped", power_loss_at=None):
+        if model not in ("stepped", "slots"):
+            raise ValueError(f"model must be 'stepped' or 'slots', not {model!r}")
+        target = np.asarray(target_on, bool)
+        plan = self.firmware.plan(self.belief, target)
+        self.pending = target.copy()                   # journaled before anything moves
+        plant = ChamberPlant(self.config.cell.chamber, self.config.firmware.settle_timeout,
+                             self.gauge, self._chamber_cache)
+        record = self.firmware.execute(plan, plant, self.clock, power_loss_at)
+        initial = self.on.copy()
+        run = None
+        if model == "stepped":
+            run = self.line.simulate(record.pulses, record.valves, max(record.end, 1e-6),
+                                     initial, initial_gauge=self.gauge)
+            final = run.final_on          # after a power loss too: the cut pulse decays, dots settle
+        else:
+            final = self._play_slots(record, plant, initial)
+        self.on, self.gauge = np.array(final, bool), plant.gauge(record.end)
+        self.clock += record.end
+        if record.interrupted_at is None and not record.fault:
+            self.belief = np.where(target, scheduler.ON, scheduler.OFF)
+            self.pending = None
+        else:                                          # what was being changed is unknown now
+            changed = (self.belief != np.where(target, scheduler.ON, scheduler.OFF))
+            self.belief = np.where(changed, scheduler.UNKNOWN, self.belief)
+        read = self.config.cell.chamber.supply_gauge_pressure
+        erased = self.line.read(self.on, read, self.config.cell.reading.finger_force).tolist()
+        return RefreshResult(target, initial, self.on.copy(), plan, record,
+                             self.firmware.energy(record.pulses), self.slot_model.peak_current,
+                             erased, run)
+
+    def _play_slots(self, record, plant, on):
+        for t, polarity, dots in record.slots:
+            on = self.slot_model.apply(on, dots, polarity, plant.gauge(t))
+        return on
+
+    def power_up(self, model="stepped"):
+        """After a power loss: rewrite what may be wrong (the refresh that was in progress), or
+        nothing. Returns the recovery refresh, or None when no refresh was in progress."""
+        if self.pending is None:
+            return None
+        return self.refresh(self.pending, model)

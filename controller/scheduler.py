@@ -1,0 +1,139 @@
+"""Pulse scheduling: pack the dots a phase must switch into slots of coils that fire together.
+
+A slot is legal when
+- it fires at most ``max_coils`` coils (the supply's peak current: ``braille-sim power``
+  checks the supply current and the rail droop for that many coils at once);
+- every selected dot gets, from all the slot's coils together, at least ``need`` (T) toward
+  its target (the largest dynamic critical field over the line's dots, plus the guard);
+- no other dot gets more than ``allow`` (T, a guard fraction of the smallest dynamic critical
+  field) in the direction that would flip it away from what it must show. Dots still waiting
+  for their own pulse in this phase are exempt in their target direction (an early snap is the
+  snap they need); dots of unknown state (after a power loss) are protected both ways;
+- no coil fires twice within its cool-down (the coil-heating duty limit).
+
+The packer is greedy: dots in a spread order (the phase's dots cut into ``max_coils`` runs, one
+pick from each run per slot, so slot-mates sit far apart), each slot takes every next dot that
+keeps it legal. It is O(slots x dots x line) with the crosstalk column sums kept incremental;
+``benchmarks/bench_firmware.py`` times it. The naive plan fires one coil per slot.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+ON, OFF, UNKNOWN = 1, 0, -1
+
+
+class SchedulingError(ValueError):
+    """A phase no legal slot can write; the message names the dot and the binding limit."""
+
+
+@dataclass(frozen=True)
+class PhaseLimits:
+    """What a slot of one phase must respect (SI: T, s)."""
+    polarity: int              # +1 set (field up, OFF -> ON), -1 erase (down, ON -> OFF)
+    need: float                # field every selected dot must get toward its target
+    allow_down: np.ndarray     # per dot: the largest field toward OFF an ON dot may get
+    allow_up: np.ndarray       # per dot: the largest field toward ON an OFF dot may get
+    max_coils: int
+
+
+def spread_order(dots, max_coils):
+    """The dots cut into ``max_coils`` runs and interleaved: consecutive picks far apart."""
+    dots = np.sort(np.asarray(dots, int))
+    runs = np.array_split(dots, max(1, min(max_coils, len(dots))))
+    longest = max((len(r) for r in runs), default=0)
+    return [int(r[i]) for i in range(longest) for r in runs if i < len(r)]
+
+
+def _violations(field, belief, waiting, limits):
+    """Dots a slot's field (T, up positive) would flip away from what they must show."""
+    down = np.where((belief != OFF) & ~waiting, -field > limits.allow_down, False)
+    up = np.where((belief != ON) & ~waiting, field > limits.allow_up, False)
+    return down | up
+
+
+def _fill_slot(order, unit, belief, waiting, limits, ready):
+    """One legal slot from ``order`` (dots not yet written), greedily; unit: T per coil."""
+    field = np.zeros(unit.shape[0])
+    chosen = []
+    for d in order:
+        if len(chosen) == limits.max_coils:
+            break
+        if not ready[d]:
+            continue
+        trial = field + limits.polarity * unit[:, d]
+        members = chosen + [d]
+        if np.any(limits.polarity * trial[members] < limits.need):
+            continue
+        others = waiting.copy()
+        others[members] = True                  # slot-mates are written by this slot
+        if np.any(_violations(trial, belief, others, limits)):
+            continue
+        field, chosen = trial, members
+    return chosen
+
+
+def _why_alone_fails(d, unit, belief, waiting, limits):
+    own = unit[d, d] * limits.polarity * limits.polarity    # toward its target
+    if own < limits.need:
+        return (f"its own coil gives {own * 1e3:.1f} mT, under the {limits.need * 1e3:.1f} mT "
+                "the line's largest critical field needs (field margin)")
+    others = waiting.copy()
+    others[d] = True
+    bad = np.nonzero(_violations(limits.polarity * unit[:, d], belief, others, limits))[0]
+    return f"its coil alone would flip dot {int(bad[0])} by crosstalk"
+
+
+def pack(dots, unit, belief, limits, ready=None):
+    """Slots (lists of dot indices) writing ``dots`` in one phase.
+
+    unit: (n, n) field (T) at dot i when coil j fires alone with polarity +1 (the crosstalk
+    matrix times the pulse's peak current); belief: ON / OFF / UNKNOWN of every dot before the
+    phase; ready: coils allowed to fire in this phase (the cool-down), default all."""
+    belief = np.array(belief, int)
+    waiting = np.zeros(len(belief), bool)
+    waiting[list(dots)] = True
+    ready = np.ones(len(belief), bool) if ready is None else np.asarray(ready, bool)
+    order = spread_order(dots, limits.max_coils)
+    slots = []
+    while order:
+        chosen = _fill_slot(order, unit, belief, waiting, limits, ready)
+        if not chosen:
+            d = order[0]
+            if not ready[d]:
+                raise SchedulingError(f"dot {d}'s coil has not cooled down yet (duty limit)")
+            raise SchedulingError(f"dot {d} cannot be written: "
+                                  + _why_alone_fails(d, unit, belief, waiting, limits))
+        slots.append(chosen)
+        waiting[chosen] = False
+        belief[chosen] = ON if limits.polarity > 0 else OFF
+        taken = set(chosen)
+        order = [d for d in order if d not in taken]
+    return slots
+
+
+def naive(dots):
+    """One coil at a time, in dot order: the plan to beat."""
+    return [[int(d)] for d in sorted(dots)]
+
+
+def check_slots(slots, unit, belief, limits):
+    """The constraint each slot breaks, or [] (an independent check of a plan)."""
+    belief = np.array(belief, int)
+    waiting = np.zeros(len(belief), bool)
+    waiting[[d for s in slots for d in s]] = True
+    broken = []
+    for k, slot in enumerate(slots):
+        field = limits.polarity * unit[:, slot].sum(axis=1)
+        if len(slot) > limits.max_coils:
+            broken.append(f"slot {k}: {len(slot)} coils at once > {limits.max_coils}")
+        if np.any(limits.polarity * field[slot] < limits.need):
+            broken.append(f"slot {k}: a selected dot gets less than the needed field")
+        others = waiting.copy()
+        others[slot] = True
+        bad = np.nonzero(_violations(field, belief, others, limits))[0]
+        if len(bad):
+            broken.append(f"slot {k}: crosstalk flips dots {bad.tolist()}")
+        waiting[slot] = False
+        belief[slot] = ON if limits.polarity > 0 else OFF
+    return broken
