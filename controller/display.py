@@ -50,6 +50,7 @@ class RefreshResult:
     peak_current_per_coil: float   # A
     finger_erased: list = field(default_factory=list)   # dots a reading finger presses flat
     run: object = None             # cell.line.LineRun (stepped model only)
+    reading_note: str = None       # why the reading check could not be made, if it could not
 
     @property
     def wrong(self):
@@ -127,11 +128,19 @@ class Display:
         else:                                          # what was being changed is unknown now
             changed = (self.belief != np.where(target, scheduler.ON, scheduler.OFF))
             self.belief = np.where(changed, scheduler.UNKNOWN, self.belief)
-        read = self.config.cell.chamber.supply_gauge_pressure
-        erased = self.line.read(self.on, read, self.config.cell.reading.finger_force).tolist()
+        erased, note = self._reading_check()
         return RefreshResult(target, initial, self.on.copy(), plan, record,
                              self.firmware.energy(record.pulses), self.slot_model.peak_current,
-                             erased, run)
+                             erased, run, note)
+
+    def _reading_check(self):
+        """ON dots a reading finger presses flat at the read level, or the reason it cannot
+        be told (the surface lacks the blocking force there)."""
+        read = self.config.cell.chamber.supply_gauge_pressure
+        try:
+            return self.line.read(self.on, read, self.config.cell.reading.finger_force).tolist(), None
+        except ValueError as err:
+            return [], f"reading check not possible: {err}"
 
     def _play_slots(self, record, plant, on):
         for t, polarity, dots in record.slots:

@@ -79,14 +79,21 @@ class PowerLost(Exception):
     """Raised inside the state machine at the tick the power goes."""
 
 
-def _limits(thresholds, polarity, cfg, max_coils):
+def _limits(dots, thresholds, polarity, cfg, max_coils):
+    """A phase's limits: a selected dot needs the largest dynamic B_c of the line for this
+    pulse; an unselected dot is protected at a guard fraction of the smallest B_c, dynamic or
+    static (several slots' kicks while it still rings act like a longer field, which the
+    static threshold bounds)."""
     need_table = thresholds.up if polarity > 0 else thresholds.down
+    static_down = np.nan_to_num(dots.critical_field(thresholds.pressure, "on_to_off"), nan=np.inf)
+    static_up = np.nan_to_num(dots.critical_field(thresholds.pressure, "off_to_on"), nan=np.inf)
     n = len(need_table)
+    low_down = min(float(np.min(thresholds.down)), float(np.min(static_down)))
+    low_up = min(float(np.min(thresholds.up)), float(np.min(static_up)))
     return scheduler.PhaseLimits(
         polarity=polarity, need=float(np.max(need_table)) * (1 + cfg.field_guard),
-        allow_down=np.full(n, cfg.crosstalk_guard * float(np.min(thresholds.down))),
-        allow_up=np.full(n, cfg.crosstalk_guard * float(np.min(thresholds.up))),
-        max_coils=max_coils)
+        allow_down=np.full(n, cfg.crosstalk_guard * low_down),
+        allow_up=np.full(n, cfg.crosstalk_guard * low_up), max_coils=max_coils)
 
 
 class Firmware:
@@ -98,8 +105,8 @@ class Firmware:
         self.erase_level, self.read_level = chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure
         self.unit = line.crosstalk * slot_model.peak_current
         max_coils = coils.limits.max_simultaneous_coils
-        self.erase_limits = _limits(slot_model.thresholds(self.erase_level), -1, self.cfg, max_coils)
-        self.set_limits = _limits(slot_model.thresholds(self.read_level), +1, self.cfg, max_coils)
+        self.erase_limits = _limits(line.dots, slot_model.thresholds(self.erase_level), -1, self.cfg, max_coils)
+        self.set_limits = _limits(line.dots, slot_model.thresholds(self.read_level), +1, self.cfg, max_coils)
         width = slot_model.width
         self.slot_period = self._ticks(width + line.drive.decay_time(width) + coils.pulse.slot_gap)
         self.dot_settle = self._ticks(SETTLE_PERIODS * 2 * np.pi / line.dots.snap.omega.min())

@@ -25,6 +25,7 @@ def refresh_summary(result):
         "peak_current_A": round(result.peak_current, 3),
         "wrong_dots": [dot_name(d) for d in result.wrong],
         "finger_erased_dots": [dot_name(d) for d in result.finger_erased],
+        "reading_note": result.reading_note,
         "interrupted_at_ms": None if rec.interrupted_at is None else round(rec.interrupted_at * 1e3, 3),
         "fault": rec.fault, "correct": result.correct,
     }
@@ -70,6 +71,8 @@ def _refresh_lines(r, full):
                    f"{_listed(r['wrong_dots'])}")
     elif r["interrupted_at_ms"] is None and not r["fault"]:
         out.append("  outcome: every dot where it should be")
+    if r["reading_note"]:
+        out.append(f"  {r['reading_note']}")
     if r["finger_erased_dots"]:
         out.append(f"  a reading finger presses flat: {_listed(r['finger_erased_dots'])}")
     out.append(f"  refresh {r['refresh_time_ms']:.1f} ms, energy {r['energy_mJ']:.1f} mJ, "
