@@ -19,7 +19,7 @@ sysdeps:
 	@bash tools/sysdeps.sh
 
 run: $(VENV)/.installed sysdeps
-	$(VENV)/bin/braille-sim dot
+	$(VENV)/bin/braille-sim type "Hello, world!"
 
 # the whole suite, slow validation included (a few minutes on 2 cores): what CI runs
 test: $(VENV)/.installed sysdeps

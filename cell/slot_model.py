@@ -50,6 +50,12 @@ class SlotModel:
     def thresholds(self, pressure):
         """The dots' dynamic critical fields at chamber pressure dP (Pa), both directions:
         linear between nodes every PRESSURE_NODE Pa (the chamber is never exactly at a level)."""
+        key = ("at", round(float(pressure)))     # to 1 Pa: slots recur at the same pressures
+        if key not in self._cache:
+            self._cache[key] = self._interpolated(key[1])
+        return self._cache[key]
+
+    def _interpolated(self, pressure):
         x = float(pressure) / PRESSURE_NODE
         lo = np.floor(x)
         w = x - lo
@@ -59,6 +65,11 @@ class SlotModel:
         b = self._node((lo + 1) * PRESSURE_NODE)
         mix = lambda u, v: np.where(np.isinf(u) | np.isinf(v), np.inf, (1 - w) * u + w * v)
         return PhaseThresholds(float(pressure), mix(a.down, b.down), mix(a.up, b.up))
+
+    def prepare(self, low, high):
+        """Compute every node that pressures in [low, high] (Pa) interpolate between."""
+        for k in range(int(np.floor(low / PRESSURE_NODE)), int(np.ceil(high / PRESSURE_NODE)) + 1):
+            self._node(k * PRESSURE_NODE)
 
     def _node(self, pressure):
         key = round(pressure)

@@ -82,6 +82,7 @@ class Display:
         self.clock = 0.0                               # device time (s)
         self.gauge = 0.0                               # chamber pressure between refreshes (Pa)
         self._chamber_cache = {}
+        self._weak = None                              # dots a finger presses flat when ON
 
     @classmethod
     def build(cls, config=None, surface=None, progress=None):
@@ -136,11 +137,16 @@ class Display:
     def _reading_check(self):
         """ON dots a reading finger presses flat at the read level, or the reason it cannot
         be told (the surface lacks the blocking force there)."""
-        read = self.config.cell.chamber.supply_gauge_pressure
-        try:
-            return self.line.read(self.on, read, self.config.cell.reading.finger_force).tolist(), None
-        except ValueError as err:
-            return [], f"reading check not possible: {err}"
+        if self._weak is None:       # the dots' blocking force at the read level is fixed
+            read = self.config.cell.chamber.supply_gauge_pressure
+            try:
+                self._weak = self.line.read(np.ones(len(self.on), bool), read,
+                                            self.config.cell.reading.finger_force)
+            except ValueError as err:
+                self._weak = f"reading check not possible: {err}"
+        if isinstance(self._weak, str):
+            return [], self._weak
+        return [int(d) for d in self._weak if self.on[d]], None
 
     def _play_slots(self, record, plant, on):
         for t, polarity, dots in record.slots:

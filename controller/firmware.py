@@ -107,6 +107,8 @@ class Firmware:
         max_coils = coils.limits.max_simultaneous_coils
         self.erase_limits = _limits(line.dots, slot_model.thresholds(self.erase_level), -1, self.cfg, max_coils)
         self.set_limits = _limits(line.dots, slot_model.thresholds(self.read_level), +1, self.cfg, max_coils)
+        for level in (self.erase_level, self.read_level):   # the slots' pressures, ahead of time
+            slot_model.prepare(level - self.cfg.settle_band, level + self.cfg.settle_band)
         width = slot_model.width
         self.slot_period = self._ticks(width + line.drive.decay_time(width) + coils.pulse.slot_gap)
         self.dot_settle = self._ticks(SETTLE_PERIODS * 2 * np.pi / line.dots.snap.omega.min())

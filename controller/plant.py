@@ -18,6 +18,7 @@ class ChamberPlant:
         self.open = frozenset()
         self.commands = []                     # (t, valve, open) as the line simulator takes
         self._cache = {} if cache is None else cache
+        self._memo = self._cache.setdefault("pressure at age", {})
         self._segment = (0.0, self._run(initial_gauge))
 
     def _run(self, gauge):
@@ -34,7 +35,12 @@ class ChamberPlant:
         if age > self.horizon:        # valves held longer than the horizon: restart from here
             self._segment = (t, self._run(self.gauge(t0 + self.horizon)))
             return self.gauge(t)
-        return run.pressure_at(max(age, 0.0)) - self.chamber.atmosphere_pressure
+        # the firmware samples on its tick: the same ages recur refresh after refresh
+        memo = self._memo.setdefault(id(run), {})
+        key = round(age * 1e8)
+        if key not in memo:
+            memo[key] = run.pressure_at(max(age, 0.0)) - self.chamber.atmosphere_pressure
+        return memo[key]
 
     def set_valve(self, t, valve, is_open):
         if (valve in self.open) == is_open:

@@ -13,11 +13,12 @@ A slot is legal when
 
 The packer is greedy: dots in a spread order (the phase's dots cut into ``max_coils`` runs, one
 pick from each run per slot, so slot-mates sit far apart), each slot takes every next dot that
-keeps it legal. It is O(slots x dots x line) with the crosstalk column sums kept incremental;
-``benchmarks/bench_firmware.py`` times it. The naive plan fires one coil per slot.
+keeps it legal (compiled with numba: O(slots x dots x line) with the slot's field kept
+incremental); ``benchmarks/bench_firmware.py`` times it. The naive plan fires one coil per slot.
 """
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 ON, OFF, UNKNOWN = 1, 0, -1
@@ -52,25 +53,50 @@ def _violations(field, belief, waiting, limits):
     return down | up
 
 
-def _fill_slot(order, unit, belief, waiting, limits, ready):
-    """One legal slot from ``order`` (dots not yet written), greedily; unit: T per coil."""
-    field = np.zeros(unit.shape[0])
-    chosen = []
+@numba.njit(cache=True)
+def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, allow_down, allow_up,
+                      max_coils, ready):
+    """The greedy slot (see pack) in compiled form: indices of ``order`` taken, -1 padded."""
+    n = unit.shape[0]
+    field = np.zeros(n)
+    trial = np.empty(n)
+    chosen = np.full(max_coils, -1)
+    in_slot = np.zeros(n, np.bool_)
+    count = 0
     for d in order:
-        if len(chosen) == limits.max_coils:
+        if count == max_coils:
             break
         if not ready[d]:
             continue
-        trial = field + limits.polarity * unit[:, d]
-        members = chosen + [d]
-        if np.any(limits.polarity * trial[members] < limits.need):
-            continue
-        others = waiting.copy()
-        others[members] = True                  # slot-mates are written by this slot
-        if np.any(_violations(trial, belief, others, limits)):
-            continue
-        field, chosen = trial, members
-    return chosen
+        for i in range(n):
+            trial[i] = field[i] + polarity * unit[i, d]
+        in_slot[d] = True
+        ok = True
+        for i in range(n):
+            if in_slot[i]:
+                if polarity * trial[i] < need:
+                    ok = False
+                    break
+            elif not waiting[i]:
+                if (belief[i] != OFF and -trial[i] > allow_down[i]) or \
+                        (belief[i] != ON and trial[i] > allow_up[i]):
+                    ok = False
+                    break
+        if ok:
+            field[:] = trial
+            chosen[count] = d
+            count += 1
+        else:
+            in_slot[d] = False
+    return chosen[:count]
+
+
+def _fill_slot(order, unit, belief, waiting, limits, ready):
+    """One legal slot from ``order`` (dots not yet written), greedily; unit: T per coil."""
+    chosen = _fill_slot_kernel(np.asarray(order, np.int64), unit, belief, waiting,
+                               float(limits.polarity), float(limits.need), limits.allow_down,
+                               limits.allow_up, int(limits.max_coils), ready)
+    return [int(d) for d in chosen]
 
 
 def _why_alone_fails(d, unit, belief, waiting, limits):
@@ -90,10 +116,11 @@ def pack(dots, unit, belief, limits, ready=None):
     unit: (n, n) field (T) at dot i when coil j fires alone with polarity +1 (the crosstalk
     matrix times the pulse's peak current); belief: ON / OFF / UNKNOWN of every dot before the
     phase; ready: coils allowed to fire in this phase (the cool-down), default all."""
-    belief = np.array(belief, int)
+    belief = np.array(belief, np.int64)
     waiting = np.zeros(len(belief), bool)
     waiting[list(dots)] = True
     ready = np.ones(len(belief), bool) if ready is None else np.asarray(ready, bool)
+    unit = np.ascontiguousarray(unit, float)
     order = spread_order(dots, limits.max_coils)
     slots = []
     while order:
