@@ -1,4 +1,5 @@
-"""Time one full-line refresh in simulation: every dot of a 40-cell line changes state.
+"""Time one full-line refresh in simulation: every dot of a 40-cell line changes state, the
+dots' swept volume fed back into the chamber (and, for comparison, without it).
 
 The schedule is the plain one (the firmware's scheduler comes with its issue): suction, then
 the erase pulses in slots of ``max_simultaneous_coils`` coils, then overpressure and the set
@@ -42,10 +43,13 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cells", type=int, default=40)
     ap.add_argument("--surface", help="response surface (default: the shipped one)")
+    ap.add_argument("--chamber-layout", choices=("line", "cell"), default="line")
     args = ap.parse_args()
     cfg = load_config()
     layout = dataclasses.replace(cfg.coils.layout, cells_per_line=args.cells)
-    cfg = dataclasses.replace(cfg, coils=dataclasses.replace(cfg.coils, layout=layout))
+    cfg = dataclasses.replace(cfg, coils=dataclasses.replace(cfg.coils, layout=layout),
+                              cell=dataclasses.replace(cfg.cell,
+                                                       chamber_layout=args.chamber_layout))
     t0 = time.perf_counter()
     from cell.surface import ResponseSurface
     line = Line.build(cfg, ResponseSurface.load(args.surface))
@@ -59,14 +63,24 @@ def main():
     runs = []
     for _ in range(3):
         t0 = time.perf_counter()
-        line.simulate(pulses, valves, t_end, old_on)
+        run = line.simulate(pulses, valves, t_end, old_on)
         runs.append(time.perf_counter() - t0)
+    t0 = time.perf_counter()
+    bare = line.simulate(pulses, valves, t_end, old_on, swept_volume=False)
+    bare_time = time.perf_counter() - t0
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python "
           f"{platform.python_version()}")
-    print(f"  line of {args.cells} cells ({n} dots), {len(pulses)} pulses, device time "
+    print(f"  line of {args.cells} cells ({n} dots, chamber per {args.chamber_layout}), "
+          f"{len(pulses)} pulses, device time "
           f"{t_end * 1e3:.0f} ms; building the line {built:.2f} s")
     print(f"  simulated refresh: {min(runs) * 1e3:.0f} ms (best of 3), "
-          f"{t_end / min(runs):.1f} x faster than the device")
+          f"{t_end / min(runs):.1f} x faster than the device; without the swept volume "
+          f"{bare_time * 1e3:.0f} ms")
+    print(f"  swept-volume feedback: {run.passes} runs of the dots "
+          f"({'converged' if run.converged else 'NOT converged'}), largest pressure change "
+          f"{run.feedback_pressure_change / 1e3:.3f} kPa; every dot switched: "
+          f"{bool(np.all(run.final_on == new_on))} (without the feedback "
+          f"{bool(np.all(bare.final_on == new_on))})")
 
 
 if __name__ == "__main__":

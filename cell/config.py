@@ -1,7 +1,9 @@
 """The ``cell`` section of the device configuration: the dots' scatter and dynamics, the
-chamber under a line, and the reading finger. Defaults are cited where they are set."""
+chamber under a line (and whether each cell has its own), and the reading finger. Defaults are
+cited where they are set."""
 from dataclasses import dataclass, field
 
+from cell.chambers import LAYOUTS
 from cell.dots import DynamicsConfig, ScatterConfig
 from cell.pneumatics import ChamberConfig
 from coils.config import _check, _unit
@@ -23,4 +25,12 @@ class CellConfig:
     scatter: ScatterConfig = field(default_factory=ScatterConfig)
     dynamics: DynamicsConfig = field(default_factory=DynamicsConfig)
     chamber: ChamberConfig = field(default_factory=ChamberConfig)
+    # "line": one chamber under the whole line (``chamber`` above); "cell": each cell its own,
+    # of 1 / cells of its volume and conductances (``cell.chambers``). "line" is the design
+    # choice: three valves per line instead of per cell; "cell" lets a cell be erased alone.
+    chamber_layout: str = "line"
     reading: ReadingConfig = field(default_factory=ReadingConfig)
+
+    def __post_init__(self):
+        _check(self, [("chamber_layout", lambda v: v in LAYOUTS,
+                       f"one of {', '.join(map(repr, LAYOUTS))}")])

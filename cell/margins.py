@@ -27,6 +27,7 @@ from cell.dots import DotArray
 
 PRESSURE_POINTS = 37
 AMPLITUDE_POINTS = 21
+READ_POINTS = 91           # read pressures searched over [0, 0.9 min P_cr]
 
 
 @dataclass
@@ -39,6 +40,7 @@ class PhaseMargins:
     selected: float
     unselected: float
     pressure: float
+    worst_crosstalk_field_mT: float = None   # max_i B_x,i, the most any unselected dot gets
 
     @property
     def worst(self):
@@ -62,10 +64,11 @@ def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous):
     known = ~np.isnan(b_c)           # NaN: a pressure level the FE could not do, or beyond it
     own = np.abs(np.diag(crosstalk)) * current
     b_x = worst_crosstalk(crosstalk, simultaneous) * current
+    b_x_mT = round(float(b_x.max()) * 1e3, 2)
     if not known.any():
         nan = float("nan")
         return PhaseMargins(len(b_c), round(pressure / 1e3, 3), round(float(own.min()) * 1e3, 2),
-                            nan, nan, nan, nan, nan)
+                            nan, nan, nan, nan, nan, b_x_mT)
     b_k = b_c[known]
     ratio = float(np.max(b_x[known] / np.where(b_k > 0, b_k, 1e-30)))
     return PhaseMargins(
@@ -73,7 +76,8 @@ def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous):
         selected_field_mT=round(float(own.min()) * 1e3, 2),
         max_critical_field_mT=round(float(b_k.max()) * 1e3, 2), worst_crosstalk_ratio=ratio,
         selected=float(own.min() / b_k.max() - 1.0), unselected=1.0 - ratio,
-        pressure=float(1.0 - abs(pressure) / dots.critical_pressure.min()))
+        pressure=float(1.0 - abs(pressure) / dots.critical_pressure.min()),
+        worst_crosstalk_field_mT=b_x_mT)
 
 
 def write_yield(lines, crosstalk, current, erase_pressure, set_pressure, simultaneous):
@@ -95,18 +99,31 @@ def write_yield(lines, crosstalk, current, erase_pressure, set_pressure, simulta
     return good / total
 
 
+def read_pressures(dots):
+    """The read pressures (Pa) the window is searched over: [0, 0.9 min P_cr], the surface's
+    range."""
+    return np.linspace(0.0, 0.9 * dots.critical_pressure.min(), READ_POINTS)
+
+
+def weakest_blocking_force(dots, pressures):
+    """The smallest ON dot's blocking force (N) at each read pressure (Pa); NaN where the
+    surface lacks some dot's force."""
+    out = []
+    for p in pressures:
+        try:
+            out.append(float(dots.blocking_force(np.full(len(dots), p)).min()))
+        except ValueError:
+            out.append(float("nan"))
+    return np.array(out)
+
+
 def read_window(dots, finger_force):
     """(lowest, highest) read dP (Pa) where every ON dot holds the finger and no OFF dot pops
-    up, or None; searched over [0, 0.9 min P_cr] (the surface's range)."""
-    top = 0.9 * dots.critical_pressure.min()
-    ok = []
-    for p in np.linspace(0.0, top, 91):
-        try:
-            ok.append((p, bool(np.all(dots.blocking_force(np.full(len(dots), p)) >= finger_force))))
-        except ValueError:
-            ok.append((p, False))
-    good = [p for p, fine in ok if fine]
-    return (min(good), max(good)) if good else None
+    up, or None; searched over ``read_pressures``."""
+    p = read_pressures(dots)
+    with np.errstate(invalid="ignore"):
+        good = p[weakest_blocking_force(dots, p) >= finger_force]    # NaN: not good
+    return (float(good.min()), float(good.max())) if len(good) else None
 
 
 @dataclass
@@ -122,6 +139,7 @@ class Margins:
     min_pulse_width_us: float = None
     to_suction_ms: float = None         # chamber: read (overpressure) level -> suction
     to_overpressure_ms: float = None    # chamber: suction -> overpressure (set and read) level
+    min_critical_pressure_kPa: float = None   # the smallest P_cr of the line's dots
 
     @property
     def works(self):
@@ -231,4 +249,5 @@ def device_margins(line, config, monte_carlo_lines=20):
                    None if window is None else tuple(round(p / 1e3, 2) for p in window),
                    best, _binding(erase, set_, window),
                    None if width is None else round(width * 1e6, 2),
-                   round(switching.to_suction * 1e3, 2), round(switching.to_overpressure * 1e3, 2))
+                   round(switching.to_suction * 1e3, 2), round(switching.to_overpressure * 1e3, 2),
+                   round(float(line.dots.critical_pressure.min()) / 1e3, 2))

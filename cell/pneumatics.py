@@ -212,15 +212,34 @@ def _rhs(open_orifices, seg, config, scale):
     return rhs
 
 
-def _volume_at(t, v0, ramps):
-    """Chamber volume (m^3) at time t: base plus the part of every ramp done by t."""
-    return v0 + sum(dv * min(max((t - ts) / dur, 0.0), 1.0) for ts, dv, dur in ramps)
+def _volume_knots(v0, ramps):
+    """V(t) is piecewise linear with knots at every ramp start and end: the sorted knots, V at
+    each and dV/dt after each (O(n log n): a line's snaps make hundreds of ramps)."""
+    ts, dv, dur = (np.array(c, float) for c in zip(*ramps))
+    knots, change = np.r_[ts, ts + dur], np.r_[dv / dur, -dv / dur]
+    order = np.argsort(knots, kind="stable")
+    knots, slope = knots[order], np.cumsum(change[order])
+    slope[-1] = 0.0                   # every ramp has ended (not a rounding residue)
+    return knots, v0 + np.r_[0.0, np.cumsum(slope[:-1] * np.diff(knots))], slope
 
 
-def _volume_rate(a, b, ramps):
-    """dV/dt (m^3/s) on the segment (a, b), which no ramp start or end splits."""
-    mid = 0.5 * (a + b)
-    return sum(dv / dur for ts, dv, dur in ramps if ts <= mid < ts + dur)
+def _volumes(times, v0, ramps):
+    """Chamber volume (m^3) at ``times``: base plus the part of every ramp done by then."""
+    times = np.asarray(times, float)
+    if not ramps:
+        return np.full(times.shape, float(v0))
+    knots, volume, _ = _volume_knots(v0, ramps)
+    return np.interp(times, knots, volume)
+
+
+def _volume_rates(cuts, ramps):
+    """dV/dt (m^3/s) on every segment (cuts[i], cuts[i + 1]), which no ramp start or end splits."""
+    mid = 0.5 * (np.asarray(cuts[:-1], float) + np.asarray(cuts[1:], float))
+    if not ramps:
+        return np.zeros(len(mid))
+    knots, _, slope = _volume_knots(0.0, ramps)
+    k = np.searchsorted(knots, mid, side="right") - 1
+    return np.where(k >= 0, slope[np.maximum(k, 0)], 0.0)
 
 
 def _checked_commands(commands):
@@ -245,9 +264,10 @@ def _checked_ramps(ramps, v0):
             raise ValueError(f"volume_ramps: need t_start >= 0, finite dV, duration > 0, "
                              f"got {(ts, dv, dur)!r}")
     # V(t) is piecewise linear: positive at every ramp start and end means positive throughout.
-    for t in [ts for ts, _, _ in out] + [ts + dur for ts, _, dur in out]:
-        if _volume_at(t, v0, out) <= 0:
-            raise ValueError(f"volume_ramps: chamber volume would be <= 0 at t = {t!r} s")
+    ends = [ts for ts, _, _ in out] + [ts + dur for ts, _, dur in out]
+    bad = np.nonzero(_volumes(ends, v0, out) <= 0)[0]
+    if len(bad):
+        raise ValueError(f"volume_ramps: chamber volume would be <= 0 at t = {ends[bad[0]]!r} s")
     return out
 
 
@@ -333,11 +353,12 @@ def simulate(config, commands, t_end, *, initial_gauge=0.0, volume_ramps=(), out
     orifices, is_open = _orifices(config), {name: False for name in VALVES}
     out, segments, k = [], [], 0
     cuts = _breakpoints(commands, ramps, t_end)
-    for a, b in zip(cuts[:-1], cuts[1:]):
+    volumes, rates = _volumes(cuts[:-1], config.base_volume, ramps), _volume_rates(cuts, ramps)
+    for a, b, v_a, rate in zip(cuts[:-1], cuts[1:], volumes, rates):
         while k < len(commands) and commands[k][0] <= a:
             is_open[commands[k][1]] = commands[k][2]
             k += 1
-        seg = (a, _volume_at(a, config.base_volume, ramps), _volume_rate(a, b, ramps))
+        seg = (a, float(v_a), float(rate))
         active = [o for o in orifices if is_open.get(o.name, True)]
         grid = None if output_step is None else \
             np.linspace(a, b, max(2, math.ceil((b - a) / output_step) + 1))

@@ -14,6 +14,8 @@ def register(sub):
     p.add_argument("--surface", metavar="FILE", help="response surface (default: the shipped one)")
     p.add_argument("--lines", type=int, default=20, help="Monte Carlo lines for the write yield")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--plot", metavar="DIR", help="write PNG figures of the margins into DIR "
+                   "(B_c spread against the write fields, the read window)")
     p.set_defaults(run=run_margins)
 
 
@@ -24,7 +26,8 @@ def _phase(name, m, direction):
              f"  selected dot gets {m.selected_field_mT:.1f} mT; the largest B_c over the dots "
              f"is {m.max_critical_field_mT:.1f} mT -> margin {100 * m.selected:+.1f} %",
              f"  worst crosstalk on an unselected dot: {100 * m.worst_crosstalk_ratio:.2f} % of "
-             f"its B_c -> margin {100 * m.unselected:+.1f} %",
+             f"its B_c (the largest crosstalk field {m.worst_crosstalk_field_mT:.1f} mT) -> "
+             f"margin {100 * m.unselected:+.1f} %",
              f"  pressure alone against the smallest P_cr: margin {100 * m.pressure:+.1f} %"]
     if m.unknown:
         lines.append(f"  {m.unknown} dots' B_c unknown at this pressure (the surface lacks the "
@@ -39,10 +42,17 @@ def run_margins(args):
     cfg = load_config(args.config)
     if args.lines < 1:
         raise ValueError("--lines must be at least 1")
+    if args.plot:
+        from cell.margins_plots import output_directory
+        output_directory(args.plot)        # a bad DIR fails before the margins are computed
     surface = ResponseSurface.load(args.surface)
     print("  ... building the line and its Monte Carlo copies", file=sys.stderr, flush=True)
     line = Line.build(cfg, surface)
     m = device_margins(line, cfg, args.lines)
+    if args.plot:
+        from cell.margins_plots import plot_margins
+        for path in plot_margins(m, line, cfg, args.plot)[0]:
+            print(f"wrote {path}", file=sys.stderr)
     if args.json:
         print(json.dumps(m.to_dict(), default=float))
         return 0 if m.works else 1
@@ -56,7 +66,7 @@ def run_margins(args):
     window = m.read_window_kPa
     out.append("read window: " + (f"{window[0]:g} to {window[1]:g} kPa (F >= "
                f"{cfg.cell.reading.finger_force * 1e3:g} mN for every ON dot, no OFF dot pops)"
-               if window else "none"))
+               if window else "none") + f"; smallest P_cr {m.min_critical_pressure_kPa:g} kPa")
     out.append(f"chamber: read level -> suction in {m.to_suction_ms:g} ms, suction -> "
                f"overpressure in {m.to_overpressure_ms:g} ms (one refresh's pneumatic time "
                f"{m.to_suction_ms + m.to_overpressure_ms:g} ms)")

@@ -81,7 +81,7 @@ cell:
   dynamics:
     density_kg_per_m3: 2360.0   # rule of mixtures, VPS-32 + 18.7 vol % NdPrFeB (paper section 4.1)
     damping_ratio: 0.1          # design choice
-  chamber:                  # one chamber per line
+  chamber:                  # the line's chamber (split per cell with chamber_layout: cell)
     base_volume_mm3: 5000.0     # 40 cells x 6.2 mm x 10 mm x 2 mm: design choice
     polytropic_exponent: 1.0    # isothermal: wall heat exchange in ~18 ms
     temperature_K: 293.15
@@ -104,6 +104,8 @@ cell:
     leak_conductance_dm3_per_s_bar: 0.0
     leak_critical_ratio: 0.5
     laminar_ratio: 0.999
+  chamber_layout: line      # "line": one chamber under the line (three valves per line);
+                            # "cell": one per cell, 1/cells of its volume and conductances: design choice
   reading:
     finger_force_mN: 50.0       # [paper] section 2: a reading finger's force
 # firmware: the refresh state machine's timing and guards, design choices (controller/firmware.py)

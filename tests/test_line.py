@@ -1,17 +1,20 @@
 """A line in simulation: dots snap only above their threshold and for long enough pulses,
-crosstalk too strong snaps a neighbour, a finger erases a weak dot, suction alone snaps at P_cr.
+crosstalk too strong snaps a neighbour, a finger erases a weak dot, suction alone snaps at P_cr;
+the dots' swept volume fed back into the chamber; a chamber per cell.
 
-One cell (6 dots) of one design on the coarse test surface, without scatter; the coils are a
-test matrix (own field k0 per ampere, k1 at every other dot) so that each case is set exactly.
+One cell (6 dots, three for the per-cell chambers) of one design on the coarse test surface,
+without scatter; the coils are a test matrix (own field k0 per ampere, k1 at every other dot)
+so that each case is set exactly.
 """
 import dataclasses
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 from cell.dots import DotArray, DynamicsConfig, ScatterConfig
 from cell.line import Drive, Line, Pulse
-from cell.pneumatics import ChamberConfig
+from cell.pneumatics import ChamberConfig, ValveConfig, simulate
 from dotfe.design import DotDesign
 
 DRIVE = Drive(voltage=24.0, resistance=5.4, inductance=35.6e-6, diode_drop=0.8)
@@ -93,3 +96,140 @@ def test_the_run_reports_states_currents_and_fields_over_time(dots):
     b = run.dot_fields([1.3e-3])[0]
     assert b[0] == pytest.approx(line.crosstalk[0, 0] * i[2, 0])
     assert b[1] == pytest.approx(line.crosstalk[1, 0] * i[2, 0])
+
+
+# ---------------------------------------------------------------- the swept volume fed back
+
+def _closed_line(dots, chamber, own_field):
+    """Coils without crosstalk whose steady pulse puts ``own_field`` (T) on their own dot."""
+    return Line(dots, own_field / I_MAX * np.eye(len(dots)), DRIVE, chamber)
+
+
+@pytest.mark.parametrize("n", [1.0, 1.4])
+def test_snaps_in_a_closed_chamber_follow_the_polytrope(dots, n):
+    """All valves closed, three dots erased (ON -> OFF, each shrinks the chamber by its swept
+    volume): the gas mass stays what it was (no orifice is open: to 1e-12 relative) and the
+    final pressure is the polytrope's p0 (V0 / (V0 - 3 V_s))^n (Boyle for n = 1, the adiabat for
+    n = 1.4) within 1e-6 relative. The feedback moves no threshold here, so the snaps of the
+    second run equal the first's (2 runs) and its pressure change is p_end - p0."""
+    chamber = ChamberConfig(polytropic_exponent=n)
+    line = _closed_line(dots, chamber, 1.3 * dots.critical_field(0.0)[0])
+    pulses = [Pulse(c, 1e-3, 300e-6, -1) for c in (0, 2, 4)]
+    run = line.simulate(pulses, [], 5e-3, np.ones(6, bool))
+    assert list(run.final_on) == [False, True, False, True, False, True]
+    v0, p0 = chamber.base_volume, chamber.atmosphere_pressure
+    v_end = v0 - dots.swept_volume[[0, 2, 4]].sum()
+    assert run.chamber.volume[-1] == pytest.approx(v_end, rel=1e-12)
+    assert np.max(np.abs(run.chamber.mass / run.chamber.mass[0] - 1)) < 1e-12
+    p_end = p0 * (v0 / v_end) ** n
+    assert run.chamber.pressure[-1] == pytest.approx(p_end, rel=1e-6)
+    assert (run.passes, run.converged) == (2, True)
+    assert run.feedback_pressure_change == pytest.approx(p_end - p0, rel=1e-6)
+    bare = line.simulate(pulses, [], 5e-3, np.ones(6, bool), swept_volume=False)
+    assert bare.passes == 1 and bare.chamber.pressure[-1] == p0
+
+
+@pytest.fixture(scope="module")
+def two_levels(small_surface):
+    """Dots 0-2 with P_cr 64.6 kPa (lambda 0.15), dots 3-5 with 80.2 kPa (lambda 0.16)."""
+    return DotArray.from_surface(small_surface, [0.25e-3] * 6, [0.15] * 3 + [0.16] * 3,
+                                 1.45e-3, DynamicsConfig())
+
+
+def test_the_feedback_changes_which_dots_snap_and_is_iterated(two_levels):
+    """A 30 mm^3 chamber fills toward +90 kPa (its valve scaled to keep the line chamber's 63 ms
+    time constant) and is closed where, without the feedback, it reaches 81 kPa: every OFF dot
+    has popped up by then. With it, dots 0-2 rising at 64.6 kPa enlarge the chamber by 3 V_s
+    (4 %), the fill lags, the chamber closes below 80.2 kPa and dots 3-5 stay OFF. The second
+    run finds that, the third confirms it (3 runs). The largest pressure change is Boyle's step
+    p (1 - V / (V + 3 V_s)) at p = P_cr(0-2), 6.3 kPa, within 1 % (the valve's inflow during
+    the 82 us ramp and the 0.1 ms grid the snap is found on).
+    """
+    dots = two_levels
+    v = 30e-9
+    chamber = ChamberConfig(base_volume=v, supply_gauge_pressure=90e3,
+                            supply_valve=ValveConfig(conductance=0.08e-8 * v / 5000e-9))
+    fill = simulate(chamber, [(0.0, "supply", True)], 0.5)
+    t_close = brentq(lambda t: fill.pressure_at(t) - fill.atmosphere - 81e3, 0.0, 0.5)
+    line = Line(dots, 0.1 * np.eye(6), DRIVE, chamber)
+    valves = [(0.0, "supply", True), (t_close, "supply", False)]
+    bare = line.simulate([], valves, 0.5, np.zeros(6, bool), swept_volume=False)
+    assert bare.final_on.all() and bare.pressure[-1] == pytest.approx(81e3, rel=1e-6)
+    run = line.simulate([], valves, 0.5, np.zeros(6, bool))
+    assert list(run.final_on) == [True] * 3 + [False] * 3
+    assert (run.passes, run.converged) == (3, True)
+    assert run.pressure[-1] < dots.critical_pressure[3] - 2e3
+    p_snap = chamber.atmosphere_pressure + dots.critical_pressure[0]
+    swept = 3 * dots.swept_volume[0]
+    assert run.feedback_pressure_change == pytest.approx(p_snap * swept / (v + swept), rel=0.01)
+
+
+# ---------------------------------------------------------------- a chamber per cell
+
+@pytest.fixture(scope="module")
+def three_cells(small_surface):
+    design = DotDesign(thickness=0.25e-3, prestretch=0.16)
+    return DotArray.scattered(small_surface, design, 18, ScatterConfig(0.0, 0.0),
+                              DynamicsConfig())
+
+
+def test_a_cell_chamber_sucked_alone_snaps_only_its_dots(three_cells):
+    """Layout "cell": cell 1's chamber to -1.2 P_cr, the others closed at atmosphere. Only
+    cell 1's dots (6-11) snap, by pressure alone, when their chamber passes -P_cr (within 2 %,
+    the 0.1 ms output grid), and dot_pressure gives every dot its own chamber's dP."""
+    dots = three_cells
+    pcr = dots.critical_pressure[0]
+    deep = dataclasses.replace(ChamberConfig(), vacuum_gauge_pressure=-1.2 * pcr)
+    line = Line(dots, 0.1 * np.eye(18), DRIVE, deep, chamber_layout="cell")
+    run = line.simulate([], [(0.0, "vacuum", True, 1)], 0.5, np.ones(18, bool))
+    assert list(np.nonzero(~run.final_on)[0]) == list(range(6, 12))
+    assert {s[1] for s in run.snaps} == set(range(6, 12))
+    assert {s[3] for s in run.snaps} == {"pressure"}
+    assert len(run.chambers) == 3 and run.chamber is run.chambers[0]
+    t_snap = run.snaps[0][0]
+    felt = run.dot_pressure(t_snap)
+    assert felt.shape == (18,)
+    assert felt[6:12] == pytest.approx(np.full(6, -pcr), rel=0.02)
+    assert np.all(felt[:6] == 0.0) and np.all(felt[12:] == 0.0)
+    assert run.chambers[1].volume[0] == pytest.approx(deep.base_volume / 3, rel=1e-12)
+
+
+def test_line_and_cell_chambers_agree_under_the_same_commands(three_cells):
+    """The same commands to every chamber: a cell's chamber has 1/3 of the volume and of every
+    conductance and its dots sweep 1/3 of the line's volume, so it follows the same pressure.
+    Erase pulses on dots 0, 6 and 12, suction to -1.2 P_cr, then overpressure to +1.2 P_cr:
+    the same snaps at the same instants and the same dP at every dot within 1e-6 relative."""
+    dots = three_cells
+    pcr = dots.critical_pressure[0]
+    chamber = dataclasses.replace(ChamberConfig(), vacuum_gauge_pressure=-1.2 * pcr,
+                                  supply_gauge_pressure=1.2 * pcr)
+    k = 1.3 * dots.critical_field(0.0)[0] / I_MAX * np.eye(18)
+    pulses = [Pulse(c, 1e-3, 300e-6, -1) for c in (0, 6, 12)]
+    valves = [(0.0, "vacuum", True), (0.3, "vacuum", False), (0.3, "supply", True)]
+    runs = [Line(dots, k, DRIVE, chamber, chamber_layout=layout).simulate(
+        pulses, valves, 0.6, np.ones(18, bool)) for layout in ("line", "cell")]
+    assert np.array_equal(runs[0].final_on, runs[1].final_on) and runs[0].final_on.all()
+    assert [s[1:] for s in runs[0].snaps] == [s[1:] for s in runs[1].snaps]
+    assert len(runs[0].snaps) == 36
+    assert np.allclose([s[0] for s in runs[0].snaps], [s[0] for s in runs[1].snaps],
+                       rtol=0, atol=1e-9)
+    t = np.linspace(0.0, 0.6, 13)
+    gauge = [r.dot_pressure(t) for r in runs]
+    p_atm = chamber.atmosphere_pressure
+    assert np.max(np.abs((gauge[1] + p_atm) / (gauge[0] + p_atm) - 1)) < 1e-6
+    assert runs[0].feedback_pressure_change > 0
+
+
+def test_bad_layouts_and_cell_commands_are_refused_in_one_line(dots, three_cells):
+    from cell.config import CellConfig
+    k = np.eye(18)
+    cases = [(lambda: CellConfig(chamber_layout="row"), "chamber_layout"),
+             (lambda: Line(dots, np.eye(6), DRIVE, ChamberConfig(), "rows"), "chamber_layout"),
+             (lambda: Line(dots, np.eye(6), DRIVE, ChamberConfig()).simulate(
+                 [], [(0.0, "vacuum", True, 0)], 0.01, np.ones(6, bool)), "chamber_layout"),
+             (lambda: Line(three_cells, k, DRIVE, ChamberConfig(), "cell").simulate(
+                 [], [(0.0, "vacuum", True, 3)], 0.01, np.ones(18, bool)), "cell index")]
+    for make, name in cases:
+        with pytest.raises(ValueError) as err:
+            make()
+        assert name in str(err.value) and "\n" not in str(err.value)

@@ -1,4 +1,5 @@
-"""Margins of the half-select scheme: the crosstalk bound, the margin's zero, and the command."""
+"""Margins of the half-select scheme: the crosstalk bound, the margin's zero, the command and its
+figures."""
 import numpy as np
 import pytest
 import yaml
@@ -27,19 +28,31 @@ def test_selected_margin_is_zero_where_the_field_meets_the_largest_threshold(sma
     assert phase_margins(dots, k, 1.01 * b_max / 0.1, 0.0, "on_to_off", 1).selected > 0
 
 
-def test_margins_command_explains_the_verdict(small_surface, tmp_path, capsys):
+def _small_device(tmp_path):
+    """One cell of t = 0.25 mm, lambda = 0.16 dots (the test surface's grid) with scatter."""
     cfg = {"dot": {"thickness_mm": 0.25, "prestretch": 0.16},
            "coils": {"layout": {"cells_per_line": 1}},
            "cell": {"scatter": {"thickness_std_mm": 0.002, "prestretch_std": 0.002}}}
     path = tmp_path / "device.yaml"
     path.write_text(yaml.safe_dump(cfg))
-    code = main(["margins", "--config", str(path), "--surface", str(small_surface.path),
-                 "--lines", "3"])
-    out = capsys.readouterr().out
+    return path
+
+
+def test_margins_command_explains_the_verdict(small_surface, tmp_path, capsys):
+    """The report names both phases, the yield and a verdict that matches the exit code; with
+    --plot DIR it writes the two PNGs (magic bytes) and names them."""
+    code = main(["margins", "--config", str(_small_device(tmp_path)), "--surface",
+                 str(small_surface.path), "--lines", "3", "--plot", str(tmp_path / "figs")])
+    captured = capsys.readouterr()
+    out = captured.out
     assert "erase at dP" in out and "set at dP" in out and "write yield" in out
     verdict = out.strip().splitlines()[-1]
     assert verdict.startswith("THE DEVICE")
     assert (code == 0) == verdict.startswith("THE DEVICE WORKS")
+    written = sorted((tmp_path / "figs").iterdir())
+    assert [p.name for p in written] == ["margins_read.png", "margins_write.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f"wrote {p}" in captured.err
+               for p in written)
 
 
 def test_unknown_thresholds_mean_the_device_is_not_shown_to_work():
@@ -49,3 +62,49 @@ def test_unknown_thresholds_mean_the_device_is_not_shown_to_work():
     assert Margins(good, good, 1.0, 4.4, 1.0, (5.0, 40.0), {}, "").works
     assert not Margins(blind, good, 1.0, 4.4, 1.0, (5.0, 40.0), {}, "").works
     assert "3 dots' thresholds are unknown" in _binding(blind, good, (5.0, 40.0))
+
+
+def test_margin_figures_draw_the_margins_numbers(small_surface, tmp_path):
+    """The figures' lines are the Margins' own numbers and the histogram is the same dots':
+    its largest B_c is max_critical_field_mT (to its 0.01 mT rounding), the weakest force
+    holds the finger exactly over the read window, and both files are PNGs. The coils are a
+    test matrix (own field 1.3 B_c(0), 2 % of it on every other dot): Line.build's coil model
+    would take 15 s."""
+    from cell.line import Drive, Line
+    from cell.margins import device_margins
+    from cell.margins_plots import plot_margins
+    from controller.config import load_config
+    cfg = load_config(_small_device(tmp_path))
+    dots = DotArray.scattered(small_surface, cfg.dot, 6, cfg.cell.scatter, cfg.cell.dynamics)
+    drive = Drive(voltage=24.0, resistance=5.4, inductance=35.6e-6, diode_drop=0.8)
+    k0 = 1.3 * dots.critical_field(0.0).max() / (drive.voltage / drive.resistance)
+    line = Line(dots, k0 * (0.98 * np.eye(6) + 0.02), drive, cfg.cell.chamber)
+    line.surface = small_surface
+    m = device_margins(line, cfg, monte_carlo_lines=2)
+    paths, drawn = plot_margins(m, line, cfg, tmp_path / "figures")
+    assert [p.name for p in paths] == ["margins_write.png", "margins_read.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in paths)
+    for phase in ("erase", "set"):
+        v, pm = drawn[phase], getattr(m, phase)
+        assert v["unknown"] == pm.unknown and len(v["critical_field_mT"]) == 6 - pm.unknown
+        assert max(v["critical_field_mT"]) == pytest.approx(pm.max_critical_field_mT, abs=0.005)
+        assert v["selected_field_mT"] == pm.selected_field_mT
+        assert v["worst_crosstalk_field_mT"] == pm.worst_crosstalk_field_mT
+        assert 0 < pm.worst_crosstalk_field_mT < pm.selected_field_mT
+    read = drawn["read"]
+    holds = read["pressure_kPa"][read["weakest_force_mN"] >= read["finger_force_mN"]]
+    window = None if not len(holds) else (round(holds.min(), 2), round(holds.max(), 2))
+    assert window == m.read_window_kPa
+    assert read["min_critical_pressure_kPa"] == m.min_critical_pressure_kPa
+    assert m.min_critical_pressure_kPa == pytest.approx(dots.critical_pressure.min() / 1e3,
+                                                        abs=0.005)
+
+
+def test_margins_plot_into_a_file_is_a_one_line_error(small_surface, tmp_path, capsys):
+    """A file in DIR's place: exit 2 and one line naming it, before anything is computed."""
+    blocker = tmp_path / "taken"
+    blocker.write_text("a file")
+    code = main(["margins", "--config", str(_small_device(tmp_path)), "--surface",
+                 str(small_surface.path), "--plot", str(blocker)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and f"{blocker} exists and is not a directory" in err[0]

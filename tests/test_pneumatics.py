@@ -143,6 +143,24 @@ def test_closed_chamber_volume_change_follows_the_polytrope(n):
     assert np.max(np.abs(invariant / invariant[0] - 1)) < 1e-7
 
 
+def test_many_overlapping_ramps_keep_the_volume_and_boyle():
+    """200 ramps as a line's snaps make them (random starts, +-0.5 mm^3, 50-150 us, many
+    overlapping), valves closed, isothermal: the volume at every output point equals the sum of
+    the ramps' done parts computed ramp by ramp (1e-12 relative), ends at V0 + sum dV, and
+    p V stays p0 V0 (1e-7 relative)."""
+    rng = np.random.default_rng(3)
+    ramps = [(float(ts), float(dv), float(dur)) for ts, dv, dur in
+             zip(rng.uniform(0.0, 0.02, 200), rng.choice([-0.5e-9, 0.5e-9], 200),
+                 rng.uniform(50e-6, 150e-6, 200))]
+    run = simulate(ChamberConfig(), [], 0.025, volume_ramps=ramps, output_step=1e-4)
+    by_hand = [V + sum(dv * min(max((t - ts) / dur, 0.0), 1.0) for ts, dv, dur in ramps)
+               for t in run.t]
+    assert np.max(np.abs(run.volume / by_hand - 1)) < 1e-12
+    assert run.volume[-1] == pytest.approx(V + sum(r[1] for r in ramps), rel=1e-12)
+    invariant = run.pressure * run.volume
+    assert np.max(np.abs(invariant / invariant[0] - 1)) < 1e-7
+
+
 def test_mass_is_conserved_and_the_gas_law_holds():
     """Three valves and a leak switching, plus two dot-sweep volume ramps, isothermal:
     (1) m(t) - m(0) equals the trapezoid integral of the reported net valve flows (20 us grid)
