@@ -117,6 +117,7 @@ class Firmware:
         self.cool_down = self._ticks(copper * coils.session.thermal_resistance_K_per_W
                                      / coils.limits.max_coil_temperature_rise)
         self.last_fired = np.full(len(line.dots), -np.inf)      # absolute device time (s)
+        self._traces = {}        # sensor traces per chamber segment (the run kept alive by it)
 
     def energy(self, pulses):
         """Energy (J) the pulses draw from the rail (a pulse cut by a power loss draws less)."""
@@ -177,23 +178,41 @@ class Firmware:
 
     def _wait_for(self, t0, name, valve, level):
         """Open ``valve`` (closing the other source) and sample until settled at ``level``."""
-        cfg, plant = self.cfg, self._plant
+        plant = self._plant
         other = "supply" if valve == "vacuum" else "vacuum"
         self._alive(t0)
         plant.set_valve(t0, other, False)
         plant.set_valve(t0, valve, True)
-        t, inside = t0 - cfg.sensor_period, 0     # the first sample is taken at once
-        while inside < cfg.settle_samples:
-            t += cfg.sensor_period
-            self._alive(t)
-            if t - t0 > cfg.settle_timeout:
-                raise TimeoutError(f"the chamber did not settle at {level / 1e3:g} kPa within "
-                                   f"{cfg.settle_timeout * 1e3:g} ms ({name})", t)
-            reading = sensor_reading(plant.gauge(t), cfg.sensor_resolution)
-            self._record.samples.append((t, reading))
-            inside = inside + 1 if abs(reading - level) <= cfg.settle_band else 0
+        trace, settled = self._settle_trace(plant, t0, level)
+        for dt, reading in trace:
+            self._alive(t0 + dt)
+            self._record.samples.append((t0 + dt, reading))
+        t = t0 + trace[-1][0]
+        if not settled:
+            raise TimeoutError(f"the chamber did not settle at {level / 1e3:g} kPa within "
+                               f"{self.cfg.settle_timeout * 1e3:g} ms ({name})", t)
         self._record.phases.append((name, t0, t))
         return t
+
+    def _settle_trace(self, plant, t0, level):
+        """The sensor samples (s after t0, reading Pa) until ``settle_samples`` in a row lie in
+        the band, and whether they did before the timeout. The chamber's segment from t0 is
+        deterministic, so the trace is kept per segment: line after line repeats it."""
+        cfg = self.cfg
+        key = (id(plant.segment_run), round((t0 - plant.segment_start) * 1e8), level)
+        if key not in self._traces:
+            trace, inside, k = [], 0, 0
+            while inside < cfg.settle_samples:
+                dt = k * cfg.sensor_period
+                if dt > cfg.settle_timeout:
+                    break
+                reading = sensor_reading(plant.gauge(t0 + dt), cfg.sensor_resolution)
+                trace.append((dt, reading))
+                inside = inside + 1 if abs(reading - level) <= cfg.settle_band else 0
+                k += 1
+            self._traces[key] = (trace, inside >= cfg.settle_samples, plant.segment_run)
+        trace, settled, _ = self._traces[key]
+        return trace, settled
 
     def _fire(self, t0, name, slots, polarity):
         """One slot per slot period; a slot whose coils have not cooled down waits for them."""

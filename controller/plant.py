@@ -28,6 +28,15 @@ class ChamberPlant:
                                              self.horizon, initial_gauge=round(gauge))
         return self._cache[key]
 
+    @property
+    def segment_run(self):
+        """The chamber run of the present valve state (cached: the same object each time)."""
+        return self._segment[1]
+
+    @property
+    def segment_start(self):
+        return self._segment[0]
+
     def gauge(self, t):
         """Chamber pressure (Pa gauge) at t (s): the open valves' segment from its start."""
         t0, run = self._segment
