@@ -62,6 +62,9 @@ def _add_dot(sub):
                    help="sweep B_c over dP in (-P_cr, P_cr) and F over [0, P_cr) with N levels")
     p.add_argument("--mesh-level", type=int, default=0, choices=range(0, 3),
                    help="0: production mesh; each level halves the elements in both directions")
+    p.add_argument("--modes", type=int, default=8, metavar="N",
+                   help="check the ON state and the writing and suction paths against azimuthal "
+                        "Fourier modes n = 1..N (0: skip); default 8")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--save", metavar="FILE", help="save the full characterization (JSON)")
     p.add_argument("--plot", metavar="DIR", help="write PNG figures of the curves into DIR")
@@ -86,8 +89,10 @@ def _run_dot(args):
         raise ValueError("--sweep needs 0 (none) or at least 2 levels")
     progress = None if args.json else (lambda step: print(f"  ... {step}", file=sys.stderr,
                                                           flush=True))
+    if args.modes < 0:
+        raise ValueError("--modes needs 0 (skip) or a number of modes")
     result = characterize(design, cfg.material, mesh, pressures_kPa=args.pressure_kPa,
-                          sweep_levels=args.sweep, progress=progress)
+                          sweep_levels=args.sweep, progress=progress, azimuthal_modes=args.modes)
     if args.save:
         result.save(args.save)
     if args.plot:

@@ -12,7 +12,9 @@ def dot_summary_json(r):
             "blocking_force_mN", "field_sweep_pressure_kPa", "field_sweep_critical_field_mT",
             "force_sweep_pressure_kPa", "force_sweep_blocking_force_mN",
             "elements_through_thickness", "elements_along_radius", "pole_stretch_min_on",
-            "pole_stretch_min_writing")
+            "pole_stretch_min_writing", "azimuthal_modes", "azimuthal_frequency_on_Hz",
+            "wrinkled", "asymmetric_mode_writing", "critical_field_asymmetric_mT",
+            "asymmetric_mode_pressure", "critical_pressure_asymmetric_kPa")
     out = {k: getattr(r, k) for k in keys}
     out["meets"] = r.constraints()
     out["converged"] = r.converged
@@ -50,10 +52,34 @@ def dot_report(r):
         note = (f"   below {CREASE_STRETCH:g}: the concave face may crease (not resolved)"
                 if worst < CREASE_STRETCH else "")
         lines.append(f"  smallest stretch near the pole  {worst:8.3f}{note}")
+    lines += _azimuthal_lines(r)
     lines.append(f"  converged: {'yes' if r.converged else 'NO'}   "
                  f"(time {sum(r.seconds.values()):.1f} s)")
     lines += [f"  failure: {f}" for f in r.failures]
     return "\n".join(lines)
+
+
+def _azimuthal_lines(r):
+    if not r.azimuthal_modes or not r.azimuthal_frequency_on_Hz:
+        return []
+    freqs = ", ".join(f"{n}: {f / 1e3:.2f}" for n, f in enumerate(r.azimuthal_frequency_on_Hz, 1))
+    lines = [f"  ON state, lowest frequency per azimuthal mode n (kHz; < 0 unstable): {freqs}",
+             "  " + ("WRINKLED: a mode n >= 1 is unstable at the fabricated state" if r.wrinkled
+                     else "smooth shell: stable against n = 1.."
+                     f"{r.azimuthal_modes} (OFF is its mirror)")]
+    for name, mode, value, unit, axi in (
+            ("writing ON->OFF", r.asymmetric_mode_writing, r.critical_field_asymmetric_mT, "mT",
+             r.critical_field_mT),
+            ("suction", r.asymmetric_mode_pressure, r.critical_pressure_asymmetric_kPa, "kPa",
+             r.critical_pressure_kPa)):
+        if mode is None:
+            lines.append(f"  {name}: axisymmetric up to its fold (no n = 1..{r.azimuthal_modes}"
+                         " goes unstable first)")
+        else:
+            drop = f", {100 * (1 - value / axi):.1f} % below the axisymmetric" if axi else ""
+            lines.append(f"  {name}: ASYMMETRIC, mode n = {mode} goes unstable at {value:.1f} "
+                         f"{unit}{drop} value (which is then an upper bound)")
+    return lines
 
 
 def plot_dot(r, directory):

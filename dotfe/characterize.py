@@ -61,6 +61,17 @@ class Characterization:
     swept_volume_mm3: float = None       # air volume a snap ON -> OFF displaces (bottom face)
     natural_frequency_Hz: float = None   # lowest mode of the ON state at dynamics.REFERENCE_DENSITY
     pole_stretch_min_writing: float = None
+    # stability against azimuthal modes n = 1..azimuthal_modes (``asymmetric``), when asked:
+    # the ON state's lowest frequency per n (Hz, negative: unstable; OFF is its mirror), whether
+    # the plate wrinkled, and the mode and load where the writing / suction path goes
+    # asymmetric before its axisymmetric fold (None: it does not; the axisymmetric value holds)
+    azimuthal_modes: int = 0
+    azimuthal_frequency_on_Hz: list = field(default_factory=list)
+    wrinkled: bool = None
+    asymmetric_mode_writing: int = None
+    critical_field_asymmetric_mT: float = None
+    asymmetric_mode_pressure: int = None
+    critical_pressure_asymmetric_kPa: float = None
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
     retried: list = field(default_factory=list)   # steps that failed once and passed carefully
@@ -146,10 +157,13 @@ class _Run:
 
 
 def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
-                 pressures_kPa=(), sweep_levels=0, progress=None, sweep_fractions=()):
+                 pressures_kPa=(), sweep_levels=0, progress=None, sweep_fractions=(),
+                 azimuthal_modes=0):
     """Characterize one dot. ``pressures_kPa`` adds B_c and F at those dP; ``sweep_levels`` > 0
     adds sweeps of B_c over dP in (-P_cr, P_cr) and of F over [0, P_cr) with that many levels;
-    ``sweep_fractions`` adds levels at those fractions of the dot's own P_cr."""
+    ``sweep_fractions`` adds levels at those fractions of the dot's own P_cr;
+    ``azimuthal_modes`` > 0 checks the ON state and the writing and suction paths against the
+    azimuthal modes n = 1..azimuthal_modes (``dotfe.asymmetric``)."""
     res = Characterization(design.thickness * 1e3, design.prestretch, design.diameter * 1e3,
                            mesh.elements_through_thickness, mesh.elements_along_radius(design))
     run = _Run(res, progress)
@@ -165,11 +179,13 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     freq = run("natural_frequency", natural_frequency, fab)
     res.natural_frequency_Hz = None if freq is None else round(freq, 3)
 
-    snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure", careful=CAREFUL_TRACE)
+    snap = pressure_snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure",
+                               careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_pressure_kPa = round(snap.critical_load / 1e3, 5)
         res.folds += [dict(step="pressure", load=f.load, kind=f.kind) for f in snap.folds]
-    snap = run("critical_field", critical_load, fab, fab.u_on, "field", careful=CAREFUL_TRACE)
+    snap = field_snap = run("critical_field", critical_load, fab, fab.u_on, "field",
+                            careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_field_mT = round(snap.critical_load * 1e3, 4)
         upto = int(np.argmax(snap.loads)) + 1
@@ -196,7 +212,33 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     if res.critical_pressure_kPa:
         levels += [pressure_level(s, res.critical_pressure_kPa) for s in sweep_fractions]
     _pressure_levels(run, fab, res, sorted(set(levels)))
+    if azimuthal_modes:
+        _azimuthal(run, fab, res, range(1, azimuthal_modes + 1), field_snap, pressure_snap)
     return res
+
+
+def _azimuthal(run, fab, res, modes, field_snap, pressure_snap):
+    from dotfe.asymmetric import path_stability
+    from dotfe.azimuthal import FourierModes
+    res.azimuthal_modes = len(modes)
+    fm = FourierModes(fab.model)
+    freqs = run("azimuthal modes of the ON state",
+                lambda: [round(fm.lowest_frequency(fab.u_on, n), 2) for n in modes])
+    if freqs is not None:
+        res.azimuthal_frequency_on_Hz = freqs
+        res.wrinkled = any(f < 0 for f in freqs)
+    if field_snap is not None:
+        ps = run("azimuthal modes along the writing path", path_stability, fab, field_snap,
+                 "field", 0.0, tuple(modes))
+        if ps is not None and ps.asymmetric:
+            res.asymmetric_mode_writing = ps.mode
+            res.critical_field_asymmetric_mT = round(abs(ps.load) * 1e3, 4)
+    if pressure_snap is not None:
+        ps = run("azimuthal modes along the suction path", path_stability, fab, pressure_snap,
+                 "pressure", 0.0, tuple(modes))
+        if ps is not None and ps.asymmetric:
+            res.asymmetric_mode_pressure = ps.mode
+            res.critical_pressure_asymmetric_kPa = round(abs(ps.load) / 1e3, 5)
 
 
 def pressure_level(fraction, critical_pressure_kPa):

@@ -1,0 +1,117 @@
+"""Wrinkling and asymmetric snapping: the Fourier-mode check (``azimuthal``) along the paths.
+
+- Fabrication: the fabricated ON state, and the push traced back from it (the bump followed
+  down in compression on the flat reference), checked against n = 1..N: a mode unstable at the
+  fabricated state means the plate wrinkles instead of forming a smooth shell.
+- Writing (field or pressure): along the axisymmetric path up to its limit point, the first
+  state at which some n >= 1 goes unstable. The critical load is then where that mode's
+  eigenvalue crosses zero (linear between path points) and the axisymmetric value is only an
+  upper bound. A path is checked at its last point before the fold first; only a mode found
+  unstable there is searched for by bisection over the path (eigenvalues fall monotonically
+  along a loading path; where they do not, an earlier crossing could be missed: said here).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from dotfe.azimuthal import FourierModes
+from dotfe.continuation import NewtonOptions, newton
+from dotfe.fabrication import _elastic, clamped_problem
+
+DEFAULT_MODES = tuple(range(1, 9))
+
+
+@dataclass
+class FabricationStability:
+    """Lowest scaled eigenvalue per n at the fabricated state, and along the push."""
+    at_fabricated: dict                  # n -> eigenvalue
+    push_fractions: list                 # fractions of the push checked (1 = fabricated)
+    along_push: dict                     # n -> eigenvalues at push_fractions
+
+    @property
+    def wrinkled(self):
+        return any(ev < 0 for ev in self.at_fabricated.values())
+
+    @property
+    def first_unstable(self):
+        """(n, push fraction) of the mode unstable at the least compression, or None."""
+        found = []
+        for n, evs in self.along_push.items():
+            bad = [f for f, ev in zip(self.push_fractions, evs) if ev < 0]
+            if bad:
+                found.append((min(bad), n))
+        if not found:
+            return None
+        fraction, n = min(found)
+        return n, fraction
+
+
+PUSH_STEP = 0.02          # the push is followed back in these steps (0.1 loses Newton at t = 0.2)
+
+
+def fabrication_stability(fab, modes=DEFAULT_MODES, fractions=(1.0, 0.8, 0.6)):
+    """The fabricated shell, and the push followed back from it, against modes n."""
+    fm = FourierModes(fab.model)
+    at = {n: fm.lowest_eigenvalue(fab.u_on, n) for n in modes}
+    along, kept, u = {n: [] for n in modes}, [], fab.u_on
+    track = np.arange(1.0, min(fractions) - 1e-9, -PUSH_STEP)
+    for f in track:
+        try:
+            problem = clamped_problem(fab.model, fab.design, _elastic(fab.model), fraction=f)
+            u, _ = newton(problem, u, 0.0, NewtonOptions(max_iterations=30))
+        except FloatingPointError:
+            break                       # the bump is lost near the onset: stop there
+        if not any(np.isclose(f, fractions)):
+            continue
+        kept.append(round(float(f), 6))
+        for n in modes:
+            along[n].append(at[n] if np.isclose(f, 1.0) else fm.lowest_eigenvalue(u, n))
+    return FabricationStability(at, kept, along)
+
+
+@dataclass
+class PathStability:
+    """The writing path's check: the mode that goes unstable first, and at which load."""
+    mode: int = None                 # None: no n >= 1 unstable before the axisymmetric fold
+    load: float = None               # the load (T or Pa) where its eigenvalue crosses zero
+    axisymmetric_load: float = None
+    eigenvalues_at_fold: dict = None
+
+    @property
+    def asymmetric(self):
+        return self.mode is not None
+
+
+def _crossing(path, fm, n, pressure_of, lo, hi):
+    """Bisect path indices [lo stable, hi unstable] for mode n; the zero crossing's load."""
+    ev = lambda k: fm.lowest_eigenvalue(path[k].u, n, pressure_of(path[k]))   # noqa: E731
+    e_lo, e_hi = ev(lo), ev(hi)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        e_mid = ev(mid)
+        if e_mid < 0:
+            hi, e_hi = mid, e_mid
+        else:
+            lo, e_lo = mid, e_mid
+    w = e_lo / (e_lo - e_hi)
+    return (1 - w) * path[lo].lam + w * path[hi].lam
+
+
+def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES):
+    """Check a ``SnapResult`` (field or pressure path from ``loading.critical_load``)."""
+    fm = FourierModes(fab.model)
+    path = snap.path
+    fold = int(np.argmax([abs(p.lam) for p in path]))
+    pressure_of = (lambda p: p.lam) if load == "pressure" else (lambda p: pressure)
+    at_fold = {n: fm.lowest_eigenvalue(path[fold].u, n, pressure_of(path[fold])) for n in modes}
+    result = PathStability(axisymmetric_load=snap.critical_load, eigenvalues_at_fold=at_fold)
+    first = None
+    for n in (n for n in modes if at_fold[n] < 0):
+        if fm.lowest_eigenvalue(path[0].u, n, pressure_of(path[0])) < 0:
+            continue                    # unstable from the start: not a writing-path onset
+        value = _crossing(path, fm, n, pressure_of, 0, fold)
+        if first is None or abs(value) < abs(first[1]):
+            first = (n, value)
+    if first:
+        result.mode, result.load = first
+    return result

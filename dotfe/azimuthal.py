@@ -1,0 +1,223 @@
+"""Stability of an axisymmetric state against azimuthal Fourier modes n = 1, 2, ...
+
+At an axisymmetric equilibrium u0 the perturbation
+
+    du = a(R, Z) cos(n Theta) e_R + b(R, Z) sin(n Theta) e_Theta + c(R, Z) cos(n Theta) e_Z
+
+has the displacement gradient (cylindrical, physical components)
+
+    cos group:  rr = a_R, rz = a_Z, zr = c_R, zz = c_Z, tt = (a + n b) / R
+    sin group:  rt = -(n a + b) / R, tr = b_R, tz = b_Z, zt = -n c / R
+
+The axisymmetric F0 is even under Theta -> -Theta, so the tangent d2W/dF2 at F0 does not couple
+the two groups: the cos group sees the axisymmetric 5 x 5 tangent of ``material``, the sin group
+a 4 x 4 block, G J^(-2/3) delta + s d2J (s the same factor as in ``material``; d2J the second
+derivative of det F, d2J/dF_iK dF_jL = eps_ijm eps_KLN F_mN). Theta integrates cos^2 and sin^2
+to pi, so the second variation is
+
+    K_n = pi int (B_c^T A_c B_c + B_s^T A_s B_s) R dR dZ  -  dP H_n
+
+with H_n the second variation of the chamber volume under the bottom face (below). n = 0 is the
+axisymmetric tangent itself (``tests/test_azimuthal.py`` checks they agree). The lowest eigenvalue
+of K_n phi = omega^2 M_n phi on the free dofs (M_n the mode's mass) says whether the state
+is stable against mode n, as a squared vibration frequency: negative is unstable.
+
+The magnetic energy -(F B^r).B^a / mu0 is linear in F: it contributes to no second variation,
+whatever the magnetization pattern. The paper's four-quadrant pattern is axisymmetric only on
+average (``design.QUADRANT_TO_RADIAL``); its n = 4 harmonic is a first-order load on n = 4 modes,
+an imperfection of the axisymmetric state that this check does not include: near an n = 4
+instability the true state departs from axisymmetry before the eigenvalue reaches zero. The
+indenter's contact is not included either: the reading path is not checked here.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from skfem import Basis, BilinearForm, ElementTriP2, ElementVector, FacetBasis
+
+from dotfe import kinematics as kin
+from dotfe.material import stress_and_tangent
+from cell.surface_file import REFERENCE_DENSITY   # as dotfe.dynamics: frequencies at it
+from dotfe.mesh import INTORDER
+
+# shift-invert just below zero, (2 pi 10 Hz)^2: the dots' modes lie at kHz, so the eigenvalue
+# nearest the shift is the lowest one unless one is far below zero already
+SHIFT = (2 * np.pi * 10.0) ** 2
+
+# sin-group components as (row, column) of F in the (r, theta, z) basis
+SIN_GROUP = ((0, 1), (1, 0), (1, 2), (2, 1))
+_EPS = np.zeros((3, 3, 3))
+_EPS[0, 1, 2] = _EPS[1, 2, 0] = _EPS[2, 0, 1] = 1.0
+_EPS[0, 2, 1] = _EPS[2, 1, 0] = _EPS[1, 0, 2] = -1.0
+
+
+def full_gradient(F5):
+    """3 x 3 F (3, 3, ...) in the (r, theta, z) basis from the five axisymmetric components."""
+    F = np.zeros((3, 3) + F5.shape[1:])
+    F[0, 0], F[0, 2], F[2, 0], F[2, 2], F[1, 1] = F5[0], F5[1], F5[2], F5[3], F5[4]
+    return F
+
+
+def sin_group_tangent(F5, G, K):
+    """d2W/dF2 (4, 4, ...) over the sin-group components at axisymmetric F0 (5, ...)."""
+    F = full_gradient(F5)
+    J = (F5[0] * F5[3] - F5[1] * F5[2]) * F5[4]
+    I1 = np.sum(F5 * F5, axis=0)
+    s = 0.5 * G * I1 * (-2.0 / 3.0) * J ** (-5.0 / 3.0) + K * (J - 1.0)
+    d2J = np.einsum("ijm,KLN,mN...->iKjL...", _EPS, _EPS, F)
+    A = np.empty((4, 4) + F5.shape[1:])
+    for p, (i, k) in enumerate(SIN_GROUP):
+        for q, (j, l) in enumerate(SIN_GROUP):
+            A[p, q] = s * d2J[i, k, j, l] + (G * J ** (-2.0 / 3.0) if p == q else 0.0)
+    return A
+
+
+def _mode_gradients(basis, n):
+    """B_c (5, nb, e, q) and B_s (4, nb, e, q) of the perturbation's local basis functions."""
+    R = kin.radius(basis)
+    nb = basis.Nbfun
+    Bc, Bs = np.zeros((5, nb) + R.shape), np.zeros((4, nb) + R.shape)
+    for i, (phi,) in enumerate(basis.basis):
+        v, g = np.asarray(phi), phi.grad        # v (3, e, q): (a, b, c); g (3, 2, e, q)
+        a, b, c = v
+        Bc[:, i] = [g[0, 0], g[0, 1], g[2, 0], g[2, 1], (a + n * b) / R]
+        Bs[:, i] = [-(n * a + b) / R, g[1, 0], g[1, 1], -n * c / R]
+    return Bc, Bs
+
+
+@BilinearForm
+def _volume_second_variation(du, v, w):
+    """d2V of mode n: V = int z (x_S x x_Theta).e_z dS dTheta has the quadratic part
+    pi int [z a'(a + n b) + z b'(n a + b) + c (r'(a + n b) + r a')] dS (' = d/dS along the
+    bottom face, r, z, r' of the state; 2 pi and b = 0 for n = 0: ``model.volume_hessian``)."""
+    n, r, z, dr = w.n_mode, w.r, w.z, w.dr
+    t = np.array([-w.n[1], w.n[0]])              # along +R on the bottom face
+    along = lambda g: t[0] * g[0] + t[1] * g[1]  # noqa: E731
+    a1, b1, c1, a2, b2, c2 = du[0], du[1], du[2], v[0], v[1], v[2]
+    da1, db1 = along(du.grad[0]), along(du.grad[1])
+    da2, db2 = along(v.grad[0]), along(v.grad[1])
+    value = (z * (da1 * a2 + a1 * da2) + n * z * (da1 * b2 + da2 * b1)
+             + n * z * (db1 * a2 + db2 * a1) + z * (db1 * b2 + b1 * db2)
+             + dr * (c1 * a2 + c2 * a1) + n * dr * (c1 * b2 + c2 * b1)
+             + r * (c1 * da2 + c2 * da1))
+    return (2.0 if n == 0 else 1.0) * np.pi * value
+
+
+@dataclass
+class ModeStability:
+    """The lowest omega^2 of K_n per mode (< 0 is unstable)."""
+    eigenvalues: dict            # n -> scaled lowest eigenvalue
+
+    @property
+    def unstable(self):
+        return sorted(n for n, ev in self.eigenvalues.items() if ev < 0)
+
+
+class FourierModes:
+    """Second variations K_n of a ``DotModel``'s energy at axisymmetric states."""
+
+    def __init__(self, model):
+        self.model = model
+        plate = model.plate
+        element = ElementVector(ElementTriP2(), 3)
+        self.basis = Basis(plate.mesh, element, intorder=INTORDER)
+        self.bottom = FacetBasis(plate.mesh, element, facets=plate.bottom.find,
+                                 intorder=INTORDER)
+        self._dV = kin.volume_weight(self.basis) / (2.0 * np.pi)   # R dR dZ
+        self._nodes = self.basis.doflocs
+        self._mass = {}
+
+    def _state(self, u0):
+        """The axisymmetric F0 at the quadrature points and its two tangents."""
+        F5 = self.model.deformation_gradient(u0)
+        G, K = self.model.G, self.model.K
+        return stress_and_tangent(F5, G, K)[1], sin_group_tangent(F5, G, K)
+
+    def stiffness(self, u0, n, pressure=0.0):
+        """K_n (csr, 3-component dofs a, b, c) at state u0 (the axisymmetric dofs)."""
+        Ac, As = self._state(u0)
+        Bc, Bs = _mode_gradients(self.basis, n)
+        weight = (2.0 if n == 0 else 1.0) * np.pi * self._dV
+        ke = (np.einsum("cieq,cdeq,djeq,eq->ije", Bc, Ac, Bc, weight)
+              + (np.einsum("cieq,cdeq,djeq,eq->ije", Bs, As, Bs, weight) if n else 0.0))
+        Kn = self._assemble(ke)
+        if pressure:
+            Kn = Kn - pressure * self._volume_hessian(u0, n)
+        return Kn
+
+    def _assemble(self, local):
+        """csr from element matrices (nb, nb, e)."""
+        dofs = self.basis.element_dofs
+        rows = np.repeat(dofs[:, None, :], dofs.shape[0], axis=1).ravel()
+        cols = np.repeat(dofs[None, :, :], dofs.shape[0], axis=0).ravel()
+        return sp.coo_matrix((local.ravel(), (rows, cols)), shape=(self.basis.N,) * 2).tocsr()
+
+    def _volume_hessian(self, u0, n):
+        plate, fb = self.model.plate, self.bottom
+        u2 = plate.bottom.interpolate(u0)
+        x = fb.global_coordinates().value
+        t = np.array([-fb.normals[1], fb.normals[0]])
+        r, z = x[0] + u2[0], x[1] + u2[1]
+        dr = t[0] * (1.0 + u2.grad[0][0]) + t[1] * u2.grad[0][1]
+        return _volume_second_variation.assemble(fb, n_mode=n, r=r, z=z, dr=dr)
+
+    def held_dofs(self, n):
+        """Edge face clamped (a = b = c = 0); on the axis the regularity of mode n: n = 0 a = 0
+        (and b held everywhere); n = 1 c = 0 and a = -b (imposed by ``reduce``); n >= 2
+        a = b = c = 0."""
+        nd = self.basis.nodal_dofs, self.basis.facet_dofs
+        comp = [np.concatenate([nd[0][k], nd[1][k]]) for k in range(3)]
+        loc = [self._nodes[:, c] for c in comp]
+        edge = [c[np.isclose(l[0], self.model.plate.plate_radius)] for c, l in zip(comp, loc)]
+        axis = [c[np.isclose(l[0], 0.0)] for c, l in zip(comp, loc)]
+        held = list(edge)
+        if n == 0:            # b would be a torsion, not part of the axisymmetric problem
+            held += [axis[0], comp[1]]
+        elif n == 1:
+            held += [axis[2]]
+        else:
+            held += axis
+        return np.unique(np.concatenate(held)), axis
+
+    def reduce(self, Kn, n):
+        """K_n on the free dofs, with n = 1's axis condition a = -b as a change of variables."""
+        held, axis = self.held_dofs(n)
+        N = Kn.shape[0]
+        T = sp.identity(N, format="lil")
+        drop = set(held.tolist())
+        if n == 1:          # b on the axis is -a there: its column moves onto a's
+            a_axis = axis[0][np.argsort(self._nodes[1, axis[0]])]
+            b_axis = axis[1][np.argsort(self._nodes[1, axis[1]])]
+            for ia, ib in zip(a_axis, b_axis):
+                T[ib, ia] = -1.0
+                drop.add(int(ib))
+        keep = np.array(sorted(set(range(N)) - drop))
+        T = T.tocsr()[:, keep]
+        return (T.T @ Kn @ T).tocsc()
+
+    def mass(self, n, density=REFERENCE_DENSITY):
+        """Mode n's consistent mass, rho int (a^2 cos^2 + b^2 sin^2 + c^2 cos^2) dV (csr)."""
+        if n not in self._mass:
+            phi = np.array([np.asarray(p[0]) for p in self.basis.basis])   # (nb, 3, e, q)
+            weight = (2.0 if n == 0 else 1.0) * np.pi * self._dV * density
+            me = np.einsum("iceq,jceq,eq->ije", phi, phi, weight)
+            self._mass[n] = self._assemble(me)
+        return self._mass[n]
+
+    def lowest_eigenvalue(self, u0, n, pressure=0.0):
+        """Lowest omega^2 (rad^2/s^2, at the reference density) of K_n phi = omega^2 M_n phi on
+        the free dofs: the squared frequency of mode n's slowest vibration, < 0 if unstable."""
+        Kr = self.reduce(self.stiffness(u0, n, pressure), n)
+        Mr = self.reduce(self.mass(n), n)
+        Kr = 0.5 * (Kr + Kr.T)
+        vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", return_eigenvectors=False)
+        return float(vals[0])
+
+    def lowest_frequency(self, u0, n, pressure=0.0):
+        """Signed lowest frequency (Hz): negative for an unstable mode (its growth rate)."""
+        w2 = self.lowest_eigenvalue(u0, n, pressure)
+        return float(np.sign(w2) * np.sqrt(abs(w2)) / (2 * np.pi))
+
+    def check(self, u0, modes=range(1, 9), pressure=0.0):
+        return ModeStability({n: self.lowest_eigenvalue(u0, n, pressure) for n in modes})

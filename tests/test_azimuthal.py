@@ -1,0 +1,129 @@
+"""The azimuthal Fourier-mode stability check (dotfe.azimuthal, dotfe.asymmetric).
+
+Against: the axisymmetric tangent and natural frequency (n = 0 is the same operator), finite
+differences of the 3-D neo-Hookean energy (the sin-group tangent), a rigid translation (zero
+energy at n = 1), the mirror symmetry of ON and OFF, and the buckling of a clamped circular
+plate under edge compression, whose modes n need (k a)^2 = j_{n+1,1}^2 (Timoshenko and Gere,
+Theory of Elastic Stability, 2nd ed., section 9.2 for n = 0; the n-th mode of the clamped plate
+solves J_{n+1}(k a) = 0)."""
+import numpy as np
+import pytest
+import scipy.sparse.linalg as spla
+from scipy.special import jn_zeros
+
+from dotfe.azimuthal import FourierModes, SIN_GROUP, full_gradient, sin_group_tangent
+from dotfe.continuation import newton
+from dotfe.design import DotDesign, Material, MeshSpec
+from dotfe.dynamics import natural_frequency
+from dotfe.fabrication import _elastic, buckling_onset_strain, clamped_problem
+from dotfe.mesh import build_plate_mesh
+from dotfe.model import DotModel
+
+
+def _components(basis, k):
+    return np.concatenate([basis.nodal_dofs[k], basis.facet_dofs[k]])
+
+
+def test_mode_zero_is_the_axisymmetric_tangent(default_dot):
+    """K_0 (elastic + pressure) on the (a, c) dofs equals DotModel's tangent (round-off)."""
+    fm, model, u = FourierModes(default_dot.model), default_dot.model, default_dot.u_on
+    k0 = fm.stiffness(u, 0, pressure=10e3)
+    _, kax = model.residual(u, 0.0, 10e3)
+    mine = np.concatenate([_components(fm.basis, 0), _components(fm.basis, 2)])
+    theirs = np.concatenate([_components(model.plate.basis, 0), _components(model.plate.basis, 1)])
+    a, b = k0[mine][:, mine].toarray(), kax[theirs][:, theirs].toarray()
+    assert np.abs(a - b).max() <= 1e-12 * np.abs(b).max()
+
+
+def test_mode_zero_frequency_is_the_natural_frequency(default_dot):
+    fm = FourierModes(default_dot.model)
+    assert fm.lowest_frequency(default_dot.u_on, 0) == pytest.approx(
+        natural_frequency(default_dot), rel=1e-8)
+
+
+def _energy3(F, G, K):
+    J = np.linalg.det(F)
+    return 0.5 * G * (J ** (-2 / 3) * np.sum(F * F) - 3) + 0.5 * K * (J - 1) ** 2
+
+
+def test_sin_group_tangent_matches_finite_differences():
+    """d2W/dF_a dF_b over the sin group at an axisymmetric F: central differences of the 3-D
+    energy, relative 1e-5 (the step's truncation)."""
+    G, K = 1.0, 100.0
+    F5 = np.array([1.08, 0.21, -0.17, 0.93, 1.04])
+    A = sin_group_tangent(F5[:, None], G, K)[..., 0]
+    F0, h = full_gradient(F5[:, None])[..., 0], 1e-4
+    for p, (i, k) in enumerate(SIN_GROUP):
+        for q, (j, l) in enumerate(SIN_GROUP):
+            def W(si, sj):
+                F = F0.copy()
+                F[i, k] += si * h
+                F[j, l] += sj * h
+                return _energy3(F, G, K)
+            fd = (W(1, 1) - W(1, -1) - W(-1, 1) + W(-1, -1)) / (4 * h * h)
+            assert fd == pytest.approx(A[p, q], rel=1e-5, abs=1e-5 * np.abs(A).max())
+
+
+def test_a_rigid_translation_costs_no_energy_at_n1(default_dot):
+    """u = e_x = cos(theta) e_r - sin(theta) e_theta is a = 1, b = -1, c = 0: K_1 u = 0 at the
+    deformed ON state (elastic part, no boundary conditions), to round-off."""
+    fm = FourierModes(default_dot.model)
+    k1 = fm.stiffness(default_dot.u_on, 1)
+    v = np.zeros(k1.shape[0])
+    v[_components(fm.basis, 0)], v[_components(fm.basis, 1)] = 1.0, -1.0
+    assert np.linalg.norm(k1 @ v) <= 1e-9 * spla.norm(k1) * np.linalg.norm(v)
+
+
+def test_off_state_mirrors_on_state(default_dot):
+    """At dP = 0 the OFF state is the ON state's mirror: the same mode frequencies."""
+    fm = FourierModes(default_dot.model)
+    for n in (1, 2, 4):
+        assert fm.lowest_frequency(default_dot.u_off, n) == pytest.approx(
+            fm.lowest_frequency(default_dot.u_on, n), rel=1e-6)
+
+
+def _plate_buckling_fractions(modes):
+    """Critical edge push (fraction of lambda's) per mode of a thin flat clamped plate
+    (D / t = 48), by linear buckling: K_n(0) + mu (K_n(f) - K_n(0)) / f singular."""
+    design = DotDesign(thickness=0.03e-3, prestretch=0.15)
+    model = DotModel(build_plate_mesh(design, MeshSpec(2, 1.0)), Material())
+    fm = FourierModes(model)
+    onset = buckling_onset_strain(design) / design.edge_compression_strain
+    f1 = 0.5 * onset
+    u1, _ = newton(clamped_problem(model, design, _elastic(model), fraction=f1),
+                   np.zeros(model.ndofs), 0.0)
+    out = {}
+    for n in modes:
+        k0 = fm.reduce(fm.stiffness(np.zeros(model.ndofs), n), n)
+        kg = (fm.reduce(fm.stiffness(u1, n), n) - k0) / f1
+        guess = onset * jn_zeros(n + 1, 1)[0] ** 2 / jn_zeros(1, 1)[0] ** 2
+        mu = spla.eigsh(k0, k=1, M=-kg, sigma=guess, mode="buckling", return_eigenvectors=False)
+        out[n] = float(mu[0])
+    return onset, out
+
+
+def test_clamped_plate_buckling_modes_match_bessel_zeros():
+    """n = 0 at the thin-plate strain 14.68 D / (N a^2) within 1 %; the modes n = 1, 2, 3 at
+    j_{n+1,1}^2 / j_{1,1}^2 = 1.796, 2.773, 3.922 times it within 0.5 % (measured 0.06, 0.11,
+    0.13 %; the rest is transverse shear at D / t = 48 and the mesh)."""
+    onset, crit = _plate_buckling_fractions((0, 1, 2, 3))
+    assert crit[0] == pytest.approx(onset, rel=0.01)
+    j1 = jn_zeros(1, 1)[0] ** 2
+    for n in (1, 2, 3):
+        assert crit[n] / crit[0] == pytest.approx(jn_zeros(n + 1, 1)[0] ** 2 / j1, rel=0.005)
+
+
+def test_writing_path_goes_asymmetric_where_the_mode_crosses_zero(default_dot):
+    """On the coarse t = 0.2 mm dot the n = 1 mode goes unstable before the axisymmetric fold;
+    the reported field lies between a path point where it is stable and one where it is not,
+    below the axisymmetric critical field."""
+    from dotfe.asymmetric import path_stability
+    from dotfe.loading import critical_load
+    snap = critical_load(default_dot, default_dot.u_on, "field", 0.0)
+    ps = path_stability(default_dot, snap, "field", modes=(1, 2))
+    assert ps.asymmetric and ps.mode == 1
+    assert abs(ps.load) < abs(snap.critical_load)
+    fm = FourierModes(default_dot.model)
+    before = [p for p in snap.path if abs(p.lam) < abs(ps.load)][-1]
+    after = [p for p in snap.path if abs(ps.load) < abs(p.lam) <= abs(snap.critical_load)][0]
+    assert fm.lowest_eigenvalue(before.u, 1) > 0 > fm.lowest_eigenvalue(after.u, 1)
