@@ -34,15 +34,17 @@ class DesignPoint:
     field_ok: bool = None
     write_pressure_kPa: float = None     # smallest |dP| for B_c <= 500 mT both ways (None: none)
     read_pressure_kPa: float = None      # smallest dP >= 0 for F >= 50 mN (None: none)
+    wrinkled: bool = None                # an azimuthal mode unstable at fabrication (None: unchecked)
+    critical_field_asymmetric_mT: float = None   # where writing goes asymmetric first (dP = 0)
 
     @property
     def feasible(self):
-        return bool(self.height_ok and self.force_ok and self.field_ok)
+        return bool(self.height_ok and self.force_ok and self.field_ok and not self.wrinkled)
 
     @property
     def feasible_with_assist(self):
         return bool(self.height_ok and self.write_pressure_kPa is not None
-                    and self.read_pressure_kPa is not None)
+                    and self.read_pressure_kPa is not None and not self.wrinkled)
 
     @property
     def assist_kPa(self):
@@ -54,7 +56,8 @@ class DesignPoint:
     def binding(self):
         """The constraints it fails at dP = 0."""
         names = (("height", self.height_ok), ("blocking force", self.force_ok),
-                 ("critical field", self.field_ok))
+                 ("critical field", self.field_ok),
+                 ("smooth shell (it wrinkles)", None if self.wrinkled is None else not self.wrinkled))
         return [n for n, ok in names if ok is False]
 
 
@@ -76,6 +79,8 @@ def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM):
     if record["status"] != "done":
         point.reason = (record.get("failures") or ["not computed yet"])[0]
         return point
+    point.wrinkled = record.get("wrinkled")
+    point.critical_field_asymmetric_mT = record.get("critical_field_asymmetric_mT")
     dot = surface.dot(point.thickness_mm, point.prestretch, point.diameter_mm)
     b_max = MAX_CRITICAL_FIELD_MT * 1e-3
     lo, hi = height_range_mm
@@ -138,6 +143,8 @@ def _symbol(p):
         return "?"
     if p.status == "failed":
         return "x"
+    if p.wrinkled:
+        return "w"
     if p.feasible:
         return "#"
     return "+" if p.feasible_with_assist else "."
@@ -161,7 +168,7 @@ def design_report(space):
     for d in space.axis("diameter_mm"):
         pts = [p for p in space.points if np.isclose(p.diameter_mm, d)]
         lines += ["", f"D = {d:g} mm: # feasible at dP = 0, + feasible with pneumatic assist, "
-                  ". infeasible, x FE failed or no bistable dot, ? not computed"]
+                  ". infeasible, w wrinkles, x FE failed or no bistable dot, ? not computed"]
         lines += _map(space, d, _symbol)
         lines += ["", "smallest |dP| (kPa) that makes each design work (suction to erase, "
                   "overpressure to set and read); 0 = works without; - = no |dP| < 0.9 P_cr does"]
@@ -173,6 +180,15 @@ def design_report(space):
         for name in ("height", "blocking force", "critical field"):
             n = sum(name in p.binding() for p in done)
             lines.append(f"  fail {name} at dP = 0: {n}")
+        checked = [p for p in done if p.wrinkled is not None]
+        lines.append(f"  wrinkle (an azimuthal mode unstable at fabrication): "
+                     f"{sum(bool(p.wrinkled) for p in checked)} of {len(checked)} checked"
+                     + ("" if len(checked) == len(done) else
+                        " (run `braille-sim surface stability` for the rest)"))
+        asym = [p for p in done if p.critical_field_asymmetric_mT is not None]
+        if asym:
+            lines.append(f"  write asymmetrically before the axisymmetric snap: {len(asym)} "
+                         "(the B_c above is then an upper bound)")
         failed = [p for p in pts if p.status == "failed"]
         if failed:
             lines.append(f"  FE failed or not bistable: {len(failed)} (see surface info)")

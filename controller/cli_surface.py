@@ -81,6 +81,11 @@ def register(sub, parser_class):
                    help="check only cells of thicker plates (thin ones are slow to compute)")
     c.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
     c.set_defaults(run=run_check)
+    st = ssub.add_parser("stability", help="add the azimuthal-mode stability (wrinkling, "
+                         "asymmetric writing) to a surface file's designs that lack it")
+    st.add_argument("file", help="surface file (rewritten in place, atomically, design by design)")
+    st.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
+    st.set_defaults(run=run_stability)
     d = sub.add_parser("design", help="the feasible design region of a dot, with and without "
                        "pneumatic assist (from a response surface)")
     d.add_argument("--surface", metavar="FILE", help="surface file (default: the shipped one)")
@@ -130,6 +135,22 @@ def run_info(args):
         print(json.dumps(summary))
         return 0
     print(surface.describe())
+    return 0
+
+
+def run_stability(args):
+    from controller.config import section_from_mapping
+    from cell.surface_file import read_surface
+    from dotfe.design import Material, MeshSpec
+    from dotfe.surface_build import stderr_progress
+    from dotfe.surface_stability import add_stability
+    if args.workers < 1:
+        raise ValueError("--workers must be at least 1")
+    payload = read_surface(args.file)
+    material = section_from_mapping(Material, payload["material"])
+    mesh = section_from_mapping(MeshSpec, payload["mesh"])
+    count = add_stability(args.file, material, mesh, args.workers, stderr_progress)
+    print(f"{args.file}: {count} designs checked against azimuthal modes")
     return 0
 
 

@@ -23,6 +23,7 @@ from cell.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key,
 from controller.config import section_to_mapping
 from dotfe.characterize import characterize, pressure_level
 from dotfe.design import DotDesign
+from dotfe import surface_stability as stability
 
 NOTES = [
     "critical_field_off_to_on_mT at dP != 0 is critical_field_on_to_off_mT at -dP (mirror "
@@ -34,6 +35,7 @@ NOTES = [
     "natural_frequency_Hz: lowest vibration mode of the ON state at a density of 1000 kg/m^3; it "
     "scales as sqrt(1000 kg/m^3 / rho)",
     "swept_volume_mm3: the volume under the bottom face, ON minus OFF: the air a snap moves",
+    stability.NOTE,
 ]
 
 
@@ -50,7 +52,8 @@ def design_record(point, material, mesh, fractions):
     record = {"thickness_mm": t_mm, "prestretch": lam, "diameter_mm": d_mm}
     try:
         design = DotDesign(thickness=t_mm * 1e-3, prestretch=lam, diameter=d_mm * 1e-3)
-        res = characterize(design, material, mesh, sweep_fractions=fractions)
+        res = characterize(design, material, mesh, sweep_fractions=fractions,
+                           azimuthal_modes=stability.MODES)
     except (ValueError, ArithmeticError, RuntimeError) as err:
         return {**record, "status": "failed", "failures": [f"fabrication: {err}"]}
     core = (res.height_top_mm, res.critical_pressure_kPa, res.critical_field_mT,
@@ -68,6 +71,7 @@ def design_record(point, material, mesh, fractions):
                   field_path_field_mT=res.field_path_field_mT,
                   field_path_pole_mm=res.field_path_pole_mm)
     record.update(_pressure_arrays(res, fractions))
+    record.update(stability.from_characterization(res))
     if res.retried:
         record["retried"] = list(res.retried)      # steps that passed on a careful second try
     return record

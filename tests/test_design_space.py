@@ -53,3 +53,16 @@ def test_design_json_matches_the_space(small_surface, space, capsys):
     assert main(["design", "--surface", str(small_surface.path), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert [d["feasible"] for d in data["designs"]] == [p.feasible for p in space.points]
+
+
+def test_a_wrinkled_design_is_excluded(small_surface):
+    """The build records the azimuthal check; a design marked wrinkled is neither feasible nor
+    feasible with assist, whatever its axisymmetric numbers, and says why."""
+    from cell.design_space import assess
+    rec = dict(small_surface.record(0.2, 0.175))
+    assert rec["wrinkled"] is False and len(rec["azimuthal_frequency_on_Hz"]) == 8
+    smooth = assess(small_surface, rec)
+    wrinkled = assess(small_surface, {**rec, "wrinkled": True})
+    assert not wrinkled.feasible and not wrinkled.feasible_with_assist
+    assert "smooth shell (it wrinkles)" in wrinkled.binding()
+    assert "smooth shell (it wrinkles)" not in smooth.binding()

@@ -27,3 +27,12 @@ def test_scaling_exponents_quick():
     # designs (closing note of issue 2). The band is wide because three points fit it.
     exponents = _load("scaling_exponents").main(quick=True)
     assert -1.5 < exponents["critical_field"] < -0.7
+
+
+def test_wrinkling_phase_diagram_quick():
+    # lambda = 0.1: D/t = 30 stays smooth and D/t = 45 wrinkles (some n >= 1 unstable at the
+    # fabricated state); the paper's empirical boundary is D/t = 50 (t = 0.02 D, Fig. 2a), so
+    # our check puts it lower: measured between 35 and 40 (closing note of issue 7)
+    results, ours = _load("wrinkling_phase_diagram").main(quick=True)
+    assert [w for w, _, _ in results.values()] == [False, True]
+    assert 30 < ours < 45
