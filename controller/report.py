@@ -14,7 +14,8 @@ def dot_summary_json(r):
             "elements_through_thickness", "elements_along_radius", "pole_stretch_min_on",
             "pole_stretch_min_writing", "azimuthal_modes", "azimuthal_frequency_on_Hz",
             "wrinkled", "asymmetric_mode_writing", "critical_field_asymmetric_mT",
-            "asymmetric_mode_pressure", "critical_pressure_asymmetric_kPa")
+            "asymmetric_mode_pressure", "critical_pressure_asymmetric_kPa",
+            "asymmetric_mode_reading", "blocking_force_asymmetric_mN")
     out = {k: getattr(r, k) for k in keys}
     out["meets"] = r.constraints()
     out["converged"] = r.converged
@@ -71,7 +72,9 @@ def _azimuthal_lines(r):
             ("writing ON->OFF", r.asymmetric_mode_writing, r.critical_field_asymmetric_mT, "mT",
              r.critical_field_mT),
             ("suction", r.asymmetric_mode_pressure, r.critical_pressure_asymmetric_kPa, "kPa",
-             r.critical_pressure_kPa)):
+             r.critical_pressure_kPa),
+            ("reading (indenter)", r.asymmetric_mode_reading, r.blocking_force_asymmetric_mN,
+             "mN", r.blocking_force_mN)):
         if mode is None:
             lines.append(f"  {name}: axisymmetric up to its fold (no n = 1..{r.azimuthal_modes}"
                          " goes unstable first)")

@@ -13,6 +13,7 @@
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sp
 
 from dotfe.azimuthal import FourierModes
 from dotfe.continuation import NewtonOptions, newton
@@ -82,9 +83,31 @@ class PathStability:
         return self.mode is not None
 
 
-def _crossing(path, fm, n, pressure_of, lo, hi):
+def contact_stiffness(fm, indenter, U, n):
+    """The indenter's contact in mode n >= 1: each top-face node is a ring whose penalty
+    energy k s(r) H(g) is the ring average of the 3-D one, so a perturbation c cos(n theta) of
+    its gap (and a cos(n theta) of its radius, through the rim weight s) costs half the
+    axisymmetric second derivative. The rigid, guided indenter does not tilt: for n >= 1 its
+    height couples to nothing (cos(n theta) averages to zero)."""
+    r, z = indenter.current(U)
+    g = z - U[indenter.n]
+    act = (g > 0) & (r < indenter.radius)
+    s, ds, d2s = indenter._rim(r[act])
+    h, dh, H = indenter._contact(g[act])
+    plate, k = indenter.plate, indenter.k
+    a = fm.from_axisymmetric(0)[plate.r_dofs[indenter.top[act]]]
+    c = fm.from_axisymmetric(1)[plate.z_dofs[indenter.top[act]]]
+    rows = np.r_[c, a, a, c]
+    cols = np.r_[c, a, c, a]
+    vals = 0.5 * k * np.r_[s * dh, d2s * H, ds * h, ds * h]
+    N = fm.basis.N
+    return sp.coo_matrix((vals, (rows, cols)), shape=(N, N)).tocsr()
+
+
+def _crossing(path, fm, n, pressure_of, lo, hi, extra_of=lambda p, n: None):
     """Bisect path indices [lo stable, hi unstable] for mode n; the zero crossing's load."""
-    ev = lambda k: fm.lowest_eigenvalue(path[k].u, n, pressure_of(path[k]))   # noqa: E731
+    ev = lambda k: fm.lowest_eigenvalue(path[k].u[:fm.model.ndofs], n,   # noqa: E731
+                                        pressure_of(path[k]), extra_of(path[k], n))
     e_lo, e_hi = ev(lo), ev(hi)
     while hi - lo > 1:
         mid = (lo + hi) // 2
@@ -98,18 +121,27 @@ def _crossing(path, fm, n, pressure_of, lo, hi):
 
 
 def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES):
-    """Check a ``SnapResult`` (field or pressure path from ``loading.critical_load``)."""
+    """Check a ``SnapResult`` from ``loading.critical_load`` (load "field" or "pressure") or
+    ``reading.blocking_force`` (load "force", the indenter pressing at ``pressure``)."""
     fm = FourierModes(fab.model)
     path = snap.path
     fold = int(np.argmax([abs(p.lam) for p in path]))
     pressure_of = (lambda p: p.lam) if load == "pressure" else (lambda p: pressure)
-    at_fold = {n: fm.lowest_eigenvalue(path[fold].u, n, pressure_of(path[fold])) for n in modes}
-    result = PathStability(axisymmetric_load=snap.critical_load, eigenvalues_at_fold=at_fold)
+    extra_of = lambda p, n: None                                      # noqa: E731
+    if load == "force":
+        from dotfe.reading import _Indenter
+        indenter = _Indenter(fab, pressure)
+        extra_of = lambda p, n: contact_stiffness(fm, indenter, p.u, n)   # noqa: E731
+    ev = lambda p, n: fm.lowest_eigenvalue(p.u[:fab.model.ndofs], n,   # noqa: E731
+                                           pressure_of(p), extra_of(p, n))
+    at_fold = {n: ev(path[fold], n) for n in modes}
+    result = PathStability(axisymmetric_load=snap.critical_load if load != "force"
+                           else snap.blocking_force, eigenvalues_at_fold=at_fold)
     first = None
     for n in (n for n in modes if at_fold[n] < 0):
-        if fm.lowest_eigenvalue(path[0].u, n, pressure_of(path[0])) < 0:
-            continue                    # unstable from the start: not a writing-path onset
-        value = _crossing(path, fm, n, pressure_of, 0, fold)
+        if ev(path[0], n) < 0:
+            continue                    # unstable from the start: not an onset on this path
+        value = _crossing(path, fm, n, pressure_of, 0, fold, extra_of)
         if first is None or abs(value) < abs(first[1]):
             first = (n, value)
     if first:

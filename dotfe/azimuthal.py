@@ -27,7 +27,7 @@ whatever the magnetization pattern. The paper's four-quadrant pattern is axisymm
 average (``design.QUADRANT_TO_RADIAL``); its n = 4 harmonic is a first-order load on n = 4 modes,
 an imperfection of the axisymmetric state that this check does not include: near an n = 4
 instability the true state departs from axisymmetry before the eigenvalue reaches zero. The
-indenter's contact is not included either: the reading path is not checked here.
+indenter's contact enters through ``asymmetric.contact_stiffness``.
 """
 from dataclasses import dataclass
 
@@ -146,6 +146,16 @@ class FourierModes:
             Kn = Kn - pressure * self._volume_hessian(u0, n)
         return Kn
 
+    def from_axisymmetric(self, component):
+        """For each dof of the model's (r, z) basis component 0 (r) or 1 (z), the matching a or
+        c dof of the mode basis (same node or facet): index array over the model's dofs."""
+        two = self.model.plate.basis
+        out = np.full(two.N, -1)
+        for src, dst in ((two.nodal_dofs, self.basis.nodal_dofs),
+                         (two.facet_dofs, self.basis.facet_dofs)):
+            out[src[component]] = dst[2 * component]
+        return out
+
     def _assemble(self, local):
         """csr from element matrices (nb, nb, e)."""
         dofs = self.basis.element_dofs
@@ -205,10 +215,12 @@ class FourierModes:
             self._mass[n] = self._assemble(me)
         return self._mass[n]
 
-    def lowest_eigenvalue(self, u0, n, pressure=0.0):
+    def lowest_eigenvalue(self, u0, n, pressure=0.0, extra=None):
         """Lowest omega^2 (rad^2/s^2, at the reference density) of K_n phi = omega^2 M_n phi on
-        the free dofs: the squared frequency of mode n's slowest vibration, < 0 if unstable."""
-        Kr = self.reduce(self.stiffness(u0, n, pressure), n)
+        the free dofs: the squared frequency of mode n's slowest vibration, < 0 if unstable.
+        ``extra``: a matrix added to K_n (the indenter's contact, ``asymmetric``)."""
+        Kn = self.stiffness(u0, n, pressure)
+        Kr = self.reduce(Kn if extra is None else Kn + extra, n)
         Mr = self.reduce(self.mass(n), n)
         Kr = 0.5 * (Kr + Kr.T)
         vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", return_eigenvectors=False)

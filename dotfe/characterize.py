@@ -72,6 +72,8 @@ class Characterization:
     critical_field_asymmetric_mT: float = None
     asymmetric_mode_pressure: int = None
     critical_pressure_asymmetric_kPa: float = None
+    asymmetric_mode_reading: int = None
+    blocking_force_asymmetric_mN: float = None
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
     retried: list = field(default_factory=list)   # steps that failed once and passed carefully
@@ -198,7 +200,7 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
                careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_field_off_to_on_mT = round(snap.critical_load * 1e3, 4)
-    ind = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
+    ind = reading = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
     if ind is not None:
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
         res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
@@ -213,11 +215,12 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         levels += [pressure_level(s, res.critical_pressure_kPa) for s in sweep_fractions]
     _pressure_levels(run, fab, res, sorted(set(levels)))
     if azimuthal_modes:
-        _azimuthal(run, fab, res, range(1, azimuthal_modes + 1), field_snap, pressure_snap)
+        _azimuthal(run, fab, res, range(1, azimuthal_modes + 1), field_snap, pressure_snap,
+                   reading)
     return res
 
 
-def _azimuthal(run, fab, res, modes, field_snap, pressure_snap):
+def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
     from dotfe.asymmetric import path_stability
     from dotfe.azimuthal import FourierModes
     res.azimuthal_modes = len(modes)
@@ -239,6 +242,12 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap):
         if ps is not None and ps.asymmetric:
             res.asymmetric_mode_pressure = ps.mode
             res.critical_pressure_asymmetric_kPa = round(abs(ps.load) / 1e3, 5)
+    if reading is not None:
+        ps = run("azimuthal modes along the reading path", path_stability, fab, reading,
+                 "force", 0.0, tuple(modes))
+        if ps is not None and ps.asymmetric:
+            res.asymmetric_mode_reading = ps.mode
+            res.blocking_force_asymmetric_mN = round(abs(ps.load) * 1e3, 4)
 
 
 def pressure_level(fraction, critical_pressure_kPa):

@@ -127,3 +127,40 @@ def test_writing_path_goes_asymmetric_where_the_mode_crosses_zero(default_dot):
     before = [p for p in snap.path if abs(p.lam) < abs(ps.load)][-1]
     after = [p for p in snap.path if abs(ps.load) < abs(p.lam) <= abs(snap.critical_load)][0]
     assert fm.lowest_eigenvalue(before.u, 1) > 0 > fm.lowest_eigenvalue(after.u, 1)
+
+
+def test_contact_in_a_mode_is_half_the_axisymmetric_contact(default_dot):
+    """The indenter's contact stiffness of mode n >= 1 is the ring average of the axisymmetric
+    one: twice it equals the shell block of the axisymmetric contact tangent (round-off)."""
+    from dotfe.asymmetric import contact_stiffness
+    from dotfe.reading import _Indenter, blocking_force
+    ind = blocking_force(default_dot, default_dot.u_on)
+    U = ind.path[len(ind.path) // 2].u
+    indenter = _Indenter(default_dot, 0.0)
+    n = indenter.n
+    _, k_all, _ = indenter.tangent(U, 0.0)
+    _, k_shell, _ = indenter.shell(U[:n], 0.0)
+    contact = (k_all[:n, :n] - k_shell).toarray()
+    fm = FourierModes(default_dot.model)
+    mode = contact_stiffness(fm, indenter, U, 2)
+    plate = default_dot.model.plate
+    two = np.r_[plate.r_dofs, plate.z_dofs]
+    three = np.r_[fm.from_axisymmetric(0)[plate.r_dofs], fm.from_axisymmetric(1)[plate.z_dofs]]
+    assert np.abs(contact).max() > 0
+    assert np.allclose(2 * mode[three][:, three].toarray(), contact[np.ix_(two, two)],
+                       rtol=0, atol=1e-12 * np.abs(contact).max())
+
+
+def test_characterize_reports_the_checks_and_round_trips():
+    """characterize(..., azimuthal_modes=2) on the coarse t = 0.2 mm dot: the ON state stable
+    (smooth), the writing path asymmetric (n = 1) below the axisymmetric field, the reading path
+    axisymmetric; the numbers survive the JSON round trip."""
+    from dotfe.characterize import Characterization, characterize
+    r = characterize(DotDesign(thickness=0.2e-3), Material(), MeshSpec(4, 2.0), azimuthal_modes=2)
+    assert r.wrinkled is False and len(r.azimuthal_frequency_on_Hz) == 2
+    assert r.asymmetric_mode_writing == 1
+    assert r.critical_field_asymmetric_mT < r.critical_field_mT
+    assert r.asymmetric_mode_reading is None
+    back = Characterization.from_dict(r.to_dict())
+    assert back.critical_field_asymmetric_mT == r.critical_field_asymmetric_mT
+    assert back.azimuthal_frequency_on_Hz == r.azimuthal_frequency_on_Hz
