@@ -230,24 +230,20 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
     if freqs is not None:
         res.azimuthal_frequency_on_Hz = freqs
         res.wrinkled = any(f < 0 for f in freqs)
-    if field_snap is not None:
-        ps = run("azimuthal modes along the writing path", path_stability, fab, field_snap,
-                 "field", 0.0, tuple(modes))
+    paths = (("writing", field_snap, "field", "asymmetric_mode_writing",
+              "critical_field_asymmetric_mT", 1e3),
+             ("suction", pressure_snap, "pressure", "asymmetric_mode_pressure",
+              "critical_pressure_asymmetric_kPa", 1e-3),
+             ("reading", reading, "force", "asymmetric_mode_reading",
+              "blocking_force_asymmetric_mN", 1e3))
+    for name, snap, load, mode_key, value_key, to_unit in paths:
+        if snap is None:
+            continue
+        ps = run(f"azimuthal modes along the {name} path", path_stability, fab, snap, load,
+                 0.0, tuple(modes))
         if ps is not None and ps.asymmetric:
-            res.asymmetric_mode_writing = ps.mode
-            res.critical_field_asymmetric_mT = round(abs(ps.load) * 1e3, 4)
-    if pressure_snap is not None:
-        ps = run("azimuthal modes along the suction path", path_stability, fab, pressure_snap,
-                 "pressure", 0.0, tuple(modes))
-        if ps is not None and ps.asymmetric:
-            res.asymmetric_mode_pressure = ps.mode
-            res.critical_pressure_asymmetric_kPa = round(abs(ps.load) / 1e3, 5)
-    if reading is not None:
-        ps = run("azimuthal modes along the reading path", path_stability, fab, reading,
-                 "force", 0.0, tuple(modes))
-        if ps is not None and ps.asymmetric:
-            res.asymmetric_mode_reading = ps.mode
-            res.blocking_force_asymmetric_mN = round(abs(ps.load) * 1e3, 4)
+            setattr(res, mode_key, ps.mode)
+            setattr(res, value_key, round(abs(ps.load) * to_unit, 5))
 
 
 def pressure_level(fraction, critical_pressure_kPa):
