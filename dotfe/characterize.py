@@ -231,19 +231,19 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
         res.azimuthal_frequency_on_Hz = freqs
         res.wrinkled = any(f < 0 for f in freqs)
     paths = (("writing", field_snap, "field", "asymmetric_mode_writing",
-              "critical_field_asymmetric_mT", 1e3),
+              "critical_field_asymmetric_mT", 1e3, 4),
              ("suction", pressure_snap, "pressure", "asymmetric_mode_pressure",
-              "critical_pressure_asymmetric_kPa", 1e-3),
+              "critical_pressure_asymmetric_kPa", 1e-3, 5),
              ("reading", reading, "force", "asymmetric_mode_reading",
-              "blocking_force_asymmetric_mN", 1e3))
-    for name, snap, load, mode_key, value_key, to_unit in paths:
+              "blocking_force_asymmetric_mN", 1e3, 4))
+    for name, snap, load, mode_key, value_key, to_unit, digits in paths:
         if snap is None:
             continue
         ps = run(f"azimuthal modes along the {name} path", path_stability, fab, snap, load,
                  0.0, tuple(modes))
         if ps is not None and ps.asymmetric:
             setattr(res, mode_key, ps.mode)
-            setattr(res, value_key, round(abs(ps.load) * to_unit, 5))
+            setattr(res, value_key, round(abs(ps.load) * to_unit, digits))
 
 
 def pressure_level(fraction, critical_pressure_kPa):
