@@ -64,7 +64,7 @@ def plot(results, path, ours):
     if ours:
         ax.plot(d, d / ours, "r-", label=f"ours: t = D / {ours:.1f}")
     ax.set(xlabel="D (mm)", ylabel="t (mm)", title=f"lambda = {PRESTRETCH}: wrinkling")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", framealpha=0.9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
