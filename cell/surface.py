@@ -121,8 +121,27 @@ class ResponseSurface:
             lines.append("  failed designs (t mm, lambda: first reason):")
             lines += [f"    {r['thickness_mm']:g}, {r['prestretch']:g}: "
                       f"{(r.get('failures') or ['?'])[0][:110]}" for r in failed]
+        lines += _stability_lines(self.records)
         lines += [f"  note: {n}" for n in s["notes"]]
         return "\n".join(lines)
+
+
+def _stability_lines(records):
+    """The Fourier-mode check of the done designs: wrinkled ones, asymmetric writing fields."""
+    done = [r for r in records if r["status"] == "done" and "wrinkled" in r]
+    if not done:
+        return []
+    name = lambda r: f"{r['thickness_mm']:g}, {r['prestretch']:g}"          # noqa: E731
+    lines = [f"  wrinkled (an azimuthal mode unstable at fabrication): "
+             + (", ".join(f"({name(r)})" for r in done if r["wrinkled"]) or "none")]
+    asym = [r for r in done if r.get("critical_field_asymmetric_mT") is not None]
+    if asym:
+        lines.append("  writing goes asymmetric first (t mm, lambda: B_c axisymmetric -> "
+                     "asymmetric mT, mode n):")
+        lines += [f"    {name(r)}: {r['critical_field_on_to_off_mT'][len(r['critical_field_on_to_off_mT']) // 2]:.1f}"
+                  f" -> {r['critical_field_asymmetric_mT']:.1f}, n = {r['asymmetric_mode_writing']}"
+                  for r in asym]
+    return lines
 
 
 def _span(xs):

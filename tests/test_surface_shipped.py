@@ -58,3 +58,16 @@ def test_interpolation_error_at_a_cell_centre(shipped):
                                             shipped.grid.pressure_fraction))
     for name, bound in INTERPOLATION_BOUND.items():
         assert errors[name] <= bound, (name, errors[name])
+
+
+def test_shipped_surface_records_the_fourier_mode_check(shipped):
+    """Every done design carries the check; the default-adjacent design (0.2, 0.15) writes
+    asymmetrically (n = 1) below its axisymmetric field, as `braille-sim dot` finds; the thin
+    plates wrinkle, and `surface info` names them."""
+    done = [r for r in shipped.records if r["status"] == "done"]
+    assert all("wrinkled" in r for r in done)
+    rec = shipped.record(0.2, 0.15)
+    assert rec["asymmetric_mode_writing"] == 1
+    assert rec["critical_field_asymmetric_mT"] < rec["critical_field_on_to_off_mT"][2]
+    assert shipped.record(0.025, 0.1)["wrinkled"] and not rec["wrinkled"]
+    assert "(0.025, 0.1)" in shipped.describe()
