@@ -47,7 +47,7 @@ def summary(translation, lines, results, recovery, display, model, wall):
                           + (recovery.energy if recovery else 0.0), 6),
         "peak_current_A": round(max((r.peak_current for r in results), default=0.0), 3),
         "simulation_wall_s": round(wall, 4),
-        "speed_ratio": round(device_time / wall, 1) if wall > 0 else None,
+        "speed_ratio": round(device_time / wall, 3) if wall > 0 else None,
     }
 
 
@@ -94,5 +94,6 @@ def text_report(s, results, display):
     verdict = "every refresh verified" if s["all_correct"] else "NOT every dot verified"
     out.append(f"{verdict}: device time {s['device_time_s'] * 1e3:.1f} ms, energy "
                f"{s['energy_J'] * 1e3:.1f} mJ, peak coil current {s['peak_current_A']:.1f} A; "
-               f"simulated in {s['simulation_wall_s']:.2f} s ({s['speed_ratio']}x the device)")
+               f"simulated in {s['simulation_wall_s']:.2f} s ({s['speed_ratio'] or 0:.2g}x the "
+               "device time; the first refresh of a run includes compiling)")
     return "\n".join(out)
