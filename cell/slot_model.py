@@ -8,11 +8,19 @@ when the slot begins, ``cell.snap`` then decides the dot's fate from a_d alone: 
 a_d passes a threshold, its *dynamic* critical field for this pulse shape and pressure. That
 threshold is found once per line and phase pressure, by bisection on the amplitude with the
 same 1-DOF model ``Line.simulate`` integrates; afterwards a slot costs one matrix-vector
-product. ``tests/test_slot_model.py`` checks it against ``Line.simulate`` on whole refreshes.
+product. ``tests/test_slot_model.py`` checks its windows against ``Line.simulate``, and
+``tests/test_firmware.py`` whole refreshes.
+
+Snapping need not be monotone in the amplitude: an underdamped dot driven far past its
+barrier by a strong pulse can rebound over it when the pulse ends and fall back. So each dot
+gets a snap *window* [lower, upper): the amplitudes are scanned upward in steps of
+SCAN_RATIO from SCAN_START to SCAN_END static B_c, the first snapping step and the first
+failing step after it are refined by bisection. Amplitudes in the window snap the dot; upper is
+inf when no failing amplitude was found up to SCAN_END. A second window above the first is not
+looked for (the scan would see it only if it started below SCAN_END; it is then ignored).
 
 What it adds to the time-stepped line's assumptions: a dot is at rest when its slot begins
-(slots are spaced by the pulse, the current's decay and the slot gap) and snapping grows
-monotonically with the amplitude (checked by the bisection's bracket).
+(slots are spaced by the pulse, the current's decay and the slot gap).
 """
 from dataclasses import dataclass
 
@@ -20,9 +28,9 @@ import numpy as np
 
 from cell.line import SETTLE_PERIODS
 
-BISECTIONS = 18            # 3 B_c / 2^18: the threshold to 1e-5 of B_c
+BISECTIONS = 14            # a bracket of 12 % refined to 1e-5 of B_c
 PRESSURE_NODE = 500.0      # Pa: B_c changes by ~0.5 % of itself over a node at -45 kPa
-UPPER_BRACKET = 3.0        # amplitudes above 3 static B_c that still do not snap: never snaps
+SCAN_START, SCAN_END, SCAN_RATIO = 0.5, 4.0, 1.12   # in static B_c: 19 amplitudes
 
 
 @dataclass(frozen=True)
@@ -31,6 +39,8 @@ class PhaseThresholds:
     pressure: float
     down: np.ndarray           # field toward OFF that snaps an ON dot (inf: none does)
     up: np.ndarray             # field toward ON that snaps an OFF dot
+    down_upper: np.ndarray = None   # ... and above which it rebounds (inf: none found)
+    up_upper: np.ndarray = None
 
 
 class SlotModel:
@@ -61,10 +71,17 @@ class SlotModel:
         w = x - lo
         a = self._node(lo * PRESSURE_NODE)
         if w < 1e-9:
-            return PhaseThresholds(float(pressure), a.down, a.up)
+            return PhaseThresholds(float(pressure), a.down, a.up, a.down_upper, a.up_upper)
         b = self._node((lo + 1) * PRESSURE_NODE)
-        mix = lambda u, v: np.where(np.isinf(u) | np.isinf(v), np.inf, (1 - w) * u + w * v)
-        return PhaseThresholds(float(pressure), mix(a.down, b.down), mix(a.up, b.up))
+        def mix(u, v, upper=False):
+            # lower edges: inf if either node never snaps; upper edges: the finite one, if any
+            both = np.where(np.isinf(u) | np.isinf(v), np.inf, (1 - w) * u + w * v)
+            if not upper:
+                return both
+            return np.where(np.isinf(u), v, np.where(np.isinf(v), u, both))
+        return PhaseThresholds(float(pressure), mix(a.down, b.down), mix(a.up, b.up),
+                               mix(a.down_upper, b.down_upper, True),
+                               mix(a.up_upper, b.up_upper, True))
 
     def prepare(self, low, high):
         """Compute every node that pressures in [low, high] (Pa) interpolate between."""
@@ -74,8 +91,9 @@ class SlotModel:
     def _node(self, pressure):
         key = round(pressure)
         if key not in self._cache:
-            self._cache[key] = PhaseThresholds(key, self._bisect(key, "on_to_off"),
-                                               self._bisect(key, "off_to_on"))
+            down, down_upper = self._window(key, "on_to_off")
+            up, up_upper = self._window(key, "off_to_on")
+            self._cache[key] = PhaseThresholds(key, down, up, down_upper, up_upper)
         return self._cache[key]
 
     def _snaps(self, amplitude, pressure, direction):
@@ -92,19 +110,37 @@ class SlotModel:
                                       record_every=len(self.times))
         return x > 1.0 if direction == "on_to_off" else x < 1.0
 
-    def _bisect(self, pressure, direction):
+    def _window(self, pressure, direction):
+        """(lower, upper) of each dot's snap window (T): scan, then bisect both edges."""
         static = self.line.dots.critical_field(pressure, direction)
         if np.any(static == 0):
             raise ValueError(f"the chamber pressure {pressure / 1e3:g} kPa alone snaps some dots "
                              f"({direction}): no write threshold there")
-        lo = np.zeros(len(static))
-        hi = UPPER_BRACKET * np.nan_to_num(static, nan=np.nanmax(static))
-        never = ~self._snaps(hi, pressure, direction)
+        unit = np.nan_to_num(static, nan=np.nanmax(static))
+        n = len(unit)
+        factors = SCAN_START * SCAN_RATIO ** np.arange(
+            int(np.ceil(np.log(SCAN_END / SCAN_START) / np.log(SCAN_RATIO))) + 1)
+        snapped = np.array([self._snaps(f * unit, pressure, direction) for f in factors])
+        first = np.where(snapped.any(axis=0), snapped.argmax(axis=0), -1)
+        after = np.where(np.arange(len(factors))[:, None] > first[None, :], ~snapped, False)
+        fall = np.where((first >= 0) & after.any(axis=0), after.argmax(axis=0), -1)
+        lower = self._edge(pressure, direction, unit, factors, first, rising=True)
+        upper = self._edge(pressure, direction, unit, factors, fall, rising=False)
+        return lower, upper
+
+    def _edge(self, pressure, direction, unit, factors, index, rising):
+        """Bisect between scan steps index - 1 and index (inf where index < 0; the scan's
+        start where the dot already snaps at the first step)."""
+        found = index >= 0
+        k = np.maximum(index, 0)
+        hi = factors[k] * unit
+        lo = np.where(k > 0, factors[np.maximum(k - 1, 0)], 0.0) * unit
         for _ in range(BISECTIONS):
             mid = 0.5 * (lo + hi)
-            snapped = self._snaps(mid, pressure, direction)
-            hi, lo = np.where(snapped, mid, hi), np.where(snapped, lo, mid)
-        return np.where(never, np.inf, hi)
+            snaps = self._snaps(mid, pressure, direction)
+            beyond = snaps if rising else ~snaps           # mid is past the edge
+            hi, lo = np.where(beyond, mid, hi), np.where(beyond, lo, mid)
+        return np.where(found, hi, np.inf)
 
     def amplitudes(self, coils, polarity):
         """Signed field amplitude (T, up positive) at every dot when ``coils`` fire together."""
@@ -116,6 +152,6 @@ class SlotModel:
         th = self.thresholds(pressure)
         a = self.amplitudes(coils, polarity)
         on = np.array(on, bool)
-        erased = on & (-a >= th.down)
-        written = ~on & (a >= th.up)
+        erased = on & (-a >= th.down) & (-a < th.down_upper)
+        written = ~on & (a >= th.up) & (a < th.up_upper)
         return (on & ~erased) | written

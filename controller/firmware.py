@@ -85,6 +85,7 @@ def _limits(dots, thresholds, polarity, cfg, max_coils):
     static (several slots' kicks while it still rings act like a longer field, which the
     static threshold bounds)."""
     need_table = thresholds.up if polarity > 0 else thresholds.down
+    upper = thresholds.up_upper if polarity > 0 else thresholds.down_upper
     static_down = np.nan_to_num(dots.critical_field(thresholds.pressure, "on_to_off"), nan=np.inf)
     static_up = np.nan_to_num(dots.critical_field(thresholds.pressure, "off_to_on"), nan=np.inf)
     n = len(need_table)
@@ -93,7 +94,8 @@ def _limits(dots, thresholds, polarity, cfg, max_coils):
     return scheduler.PhaseLimits(
         polarity=polarity, need=float(np.max(need_table)) * (1 + cfg.field_guard),
         allow_down=np.full(n, cfg.crosstalk_guard * low_down),
-        allow_up=np.full(n, cfg.crosstalk_guard * low_up), max_coils=max_coils)
+        allow_up=np.full(n, cfg.crosstalk_guard * low_up), max_coils=max_coils,
+        ceiling=float(np.min(upper)))
 
 
 class Firmware:

@@ -4,7 +4,8 @@ A slot is legal when
 - it fires at most ``max_coils`` coils (the supply's peak current: ``braille-sim power``
   checks the supply current and the rail droop for that many coils at once);
 - every selected dot gets, from all the slot's coils together, at least ``need`` (T) toward
-  its target (the largest dynamic critical field over the line's dots, plus the guard);
+  its target (the largest dynamic critical field over the line's dots, plus the guard) and
+  less than ``ceiling`` (the smallest field at which a dot rebounds, ``cell.slot_model``);
 - no other dot gets more than ``allow`` (T, a guard fraction of the smallest dynamic critical
   field) in the direction that would flip it away from what it must show. Dots still waiting
   for their own pulse in this phase are exempt in their target direction (an early snap is the
@@ -36,6 +37,7 @@ class PhaseLimits:
     allow_down: np.ndarray     # per dot: the largest field toward OFF an ON dot may get
     allow_up: np.ndarray       # per dot: the largest field toward ON an OFF dot may get
     max_coils: int
+    ceiling: float = np.inf    # a selected dot must get less: above it some dot rebounds
 
 
 def spread_order(dots, max_coils):
@@ -54,8 +56,8 @@ def _violations(field, belief, waiting, limits):
 
 
 @numba.njit(cache=True)
-def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, allow_down, allow_up,
-                      max_coils, ready):
+def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, ceiling, allow_down,
+                      allow_up, max_coils, ready):
     """The greedy slot (see pack) in compiled form: indices of ``order`` taken, -1 padded."""
     n = unit.shape[0]
     field = np.zeros(n)
@@ -74,7 +76,7 @@ def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, allow_down, 
         ok = True
         for i in range(n):
             if in_slot[i]:
-                if polarity * trial[i] < need:
+                if polarity * trial[i] < need or polarity * trial[i] >= ceiling:
                     ok = False
                     break
             elif not waiting[i]:
@@ -94,7 +96,8 @@ def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, allow_down, 
 def _fill_slot(order, unit, belief, waiting, limits, ready):
     """One legal slot from ``order`` (dots not yet written), greedily; unit: T per coil."""
     chosen = _fill_slot_kernel(np.asarray(order, np.int64), unit, belief, waiting,
-                               float(limits.polarity), float(limits.need), limits.allow_down,
+                               float(limits.polarity), float(limits.need),
+                               float(limits.ceiling), limits.allow_down,
                                limits.allow_up, int(limits.max_coils), ready)
     return [int(d) for d in chosen]
 
@@ -104,6 +107,10 @@ def _why_alone_fails(d, unit, belief, waiting, limits):
     if own < limits.need:
         return (f"its own coil gives {own * 1e3:.1f} mT, under the {limits.need * 1e3:.1f} mT "
                 "the line's largest critical field needs (field margin)")
+    if own >= limits.ceiling:
+        return (f"its own coil gives {own * 1e3:.1f} mT, above the {limits.ceiling * 1e3:.1f} mT "
+                "at which a dot of the line rebounds past its barrier and falls back (pulse too "
+                "strong)")
     others = waiting.copy()
     others[d] = True
     bad = np.nonzero(_violations(limits.polarity * unit[:, d], belief, others, limits))[0]
@@ -156,6 +163,8 @@ def check_slots(slots, unit, belief, limits):
             broken.append(f"slot {k}: {len(slot)} coils at once > {limits.max_coils}")
         if np.any(limits.polarity * field[slot] < limits.need):
             broken.append(f"slot {k}: a selected dot gets less than the needed field")
+        if np.any(limits.polarity * field[slot] >= limits.ceiling):
+            broken.append(f"slot {k}: a selected dot gets a field at which it rebounds")
         others = waiting.copy()
         others[slot] = True
         bad = np.nonzero(_violations(field, belief, others, limits))[0]
