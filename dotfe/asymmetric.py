@@ -16,7 +16,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from dotfe.azimuthal import FourierModes
-from dotfe.continuation import NewtonOptions, newton
+from dotfe.continuation import ContinuationFailure, step_parameter
 from dotfe.fabrication import _elastic, clamped_problem
 
 DEFAULT_MODES = tuple(range(1, 9))
@@ -47,26 +47,23 @@ class FabricationStability:
         return n, fraction
 
 
-PUSH_STEP = 0.02          # the push is followed back in these steps (0.1 loses Newton at t = 0.2)
-
-
 def fabrication_stability(fab, modes=DEFAULT_MODES, fractions=(1.0, 0.8, 0.6)):
-    """The fabricated shell, and the push followed back from it, against modes n."""
+    """The fabricated shell, and the push followed back from it (natural-parameter stepping
+    with cut-backs, on the flat reference), against modes n at the given push fractions."""
     fm = FourierModes(fab.model)
     at = {n: fm.lowest_eigenvalue(fab.u_on, n) for n in modes}
-    along, kept, u = {n: [] for n in modes}, [], fab.u_on
-    track = np.arange(1.0, min(fractions) - 1e-9, -PUSH_STEP)
-    for f in track:
-        try:
-            problem = clamped_problem(fab.model, fab.design, _elastic(fab.model), fraction=f)
-            u, _ = newton(problem, u, 0.0, NewtonOptions(max_iterations=30))
-        except FloatingPointError:
-            break                       # the bump is lost near the onset: stop there
-        if not any(np.isclose(f, fractions)):
-            continue
-        kept.append(round(float(f), 6))
+    along, kept, u, f_prev = {n: [] for n in modes}, [], fab.u_on, 1.0
+    problem = clamped_problem(fab.model, fab.design, _elastic(fab.model), fraction=None)
+    for f in sorted(fractions, reverse=True):
+        if f < f_prev:
+            try:
+                u = step_parameter(problem, u, f_prev, f, steps=8)
+            except (ContinuationFailure, FloatingPointError):
+                break                   # the bump is lost near the onset: stop there
+            f_prev = f
+        kept.append(float(f))
         for n in modes:
-            along[n].append(at[n] if np.isclose(f, 1.0) else fm.lowest_eigenvalue(u, n))
+            along[n].append(at[n] if f == 1.0 else fm.lowest_eigenvalue(u, n))
     return FabricationStability(at, kept, along)
 
 

@@ -164,3 +164,21 @@ def test_characterize_reports_the_checks_and_round_trips():
     back = Characterization.from_dict(r.to_dict())
     assert back.critical_field_asymmetric_mT == r.critical_field_asymmetric_mT
     assert back.azimuthal_frequency_on_Hz == r.azimuthal_frequency_on_Hz
+
+
+@pytest.mark.slow
+def test_wrinkling_sets_in_part_way_through_the_push():
+    """A thin plate (t = 0.025 mm, D/t = 58, lambda = 0.1): the push followed back from the
+    fabricated shell finds a mode n >= 4 unstable from part-way through it (measured n = 6 from
+    0.6 of the push), and stable below; the default-like t = 0.2 mm dot is smooth throughout."""
+    from dotfe.asymmetric import fabrication_stability
+    from dotfe.fabrication import fabricate
+    fractions = (1.0, 0.8, 0.6, 0.4)
+    thin = fabricate(DotDesign(thickness=0.025e-3, prestretch=0.1), Material(), MeshSpec(2, 1.0))
+    fs = fabrication_stability(thin, modes=range(1, 9), fractions=fractions)
+    assert fs.wrinkled and fs.push_fractions == list(fractions)
+    n, onset = fs.first_unstable
+    assert n >= 4 and 0.4 < onset < 1.0
+    assert fs.along_push[n][fs.push_fractions.index(0.4)] > 0
+    thick = fabricate(DotDesign(thickness=0.2e-3), Material(), MeshSpec(4, 2.0))
+    assert fabrication_stability(thick, modes=(1, 2, 3), fractions=fractions).first_unstable is None
