@@ -123,7 +123,9 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES):
     fm = FourierModes(fab.model)
     path = snap.path
     fold = int(np.argmax([abs(p.lam) for p in path]))
-    pressure_of = (lambda p: p.lam) if load == "pressure" else (lambda p: pressure)
+    # ``critical_load`` drives the pressure against the state: dP = -sign(pole) lam
+    against = -np.sign(fab.pole_deflection(path[0].u[:fab.model.ndofs]))
+    pressure_of = (lambda p: against * p.lam) if load == "pressure" else (lambda p: pressure)
     extra_of = lambda p, n: None                                      # noqa: E731
     if load == "force":
         from dotfe.reading import _Indenter

@@ -182,3 +182,19 @@ def test_wrinkling_sets_in_part_way_through_the_push():
     assert fs.along_push[n][fs.push_fractions.index(0.4)] > 0
     thick = fabricate(DotDesign(thickness=0.2e-3), Material(), MeshSpec(4, 2.0))
     assert fabrication_stability(thick, modes=(1, 2, 3), fractions=fractions).first_unstable is None
+
+
+def test_suction_path_is_checked_at_the_pressure_it_applies(default_dot):
+    """critical_load drives suction on a bump (dP = -lam): the check must evaluate each path
+    point at that dP (its residual vanishes there, not at +lam), and on the coarse t = 0.2 mm dot
+    the n = 1 mode goes unstable before the axisymmetric P_cr."""
+    from dotfe.asymmetric import path_stability
+    from dotfe.loading import critical_load
+    snap = critical_load(default_dot, default_dot.u_on, "pressure")
+    p = snap.path[len(snap.path) // 2]
+    r_minus, _ = default_dot.model.residual(p.u, 0.0, -p.lam, with_tangent=False)
+    r_plus, _ = default_dot.model.residual(p.u, 0.0, p.lam, with_tangent=False)
+    free = default_dot.clamped_problem(None).free
+    assert np.linalg.norm(r_minus[free]) < 1e-6 * np.linalg.norm(r_plus[free])
+    ps = path_stability(default_dot, snap, "pressure", modes=(1,))
+    assert ps.asymmetric and ps.mode == 1 and abs(ps.load) < abs(snap.critical_load)
