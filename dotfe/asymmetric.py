@@ -3,12 +3,12 @@
 - Fabrication: the fabricated ON state, and the push traced back from it (the bump followed
   down in compression on the flat reference), checked against n = 1..N: a mode unstable at the
   fabricated state means the plate wrinkles instead of forming a smooth shell.
-- Writing (field or pressure): along the axisymmetric path up to its limit point, the first
-  state at which some n >= 1 goes unstable. The critical load is then where that mode's
+- Writing, suction and reading paths: along the axisymmetric path up to its limit point, the
+  first state at which some n >= 1 goes unstable. The critical load is then where that mode's
   eigenvalue crosses zero (linear between path points) and the axisymmetric value is only an
-  upper bound. A path is checked at its last point before the fold first; only a mode found
-  unstable there is searched for by bisection over the path (eigenvalues fall monotonically
-  along a loading path; where they do not, an earlier crossing could be missed: said here).
+  upper bound. A path is checked at its fold (the point of largest load) first; only a mode
+  found unstable there is searched for by bisection over the path (eigenvalues fall
+  monotonically along a loading path; where they do not, an earlier crossing could be missed).
 """
 from dataclasses import dataclass
 
@@ -24,7 +24,7 @@ DEFAULT_MODES = tuple(range(1, 9))
 
 @dataclass
 class FabricationStability:
-    """Lowest scaled eigenvalue per n at the fabricated state, and along the push."""
+    """Lowest omega^2 (rad^2/s^2) per n at the fabricated state, and along the push."""
     at_fabricated: dict                  # n -> eigenvalue
     push_fractions: list                 # fractions of the push checked (1 = fabricated)
     along_push: dict                     # n -> eigenvalues at push_fractions
@@ -63,7 +63,7 @@ def fabrication_stability(fab, modes=DEFAULT_MODES, fractions=(1.0, 0.8, 0.6)):
             f_prev = f
         kept.append(float(f))
         for n in modes:
-            along[n].append(at[n] if f == 1.0 else fm.lowest_eigenvalue(u, n))
+            along[n].append(at[n] if f == f_prev == 1.0 else fm.lowest_eigenvalue(u, n))
     return FabricationStability(at, kept, along)
 
 
@@ -71,21 +71,20 @@ def fabrication_stability(fab, modes=DEFAULT_MODES, fractions=(1.0, 0.8, 0.6)):
 class PathStability:
     """The writing path's check: the mode that goes unstable first, and at which load."""
     mode: int = None                 # None: no n >= 1 unstable before the axisymmetric fold
-    load: float = None               # the load (T or Pa) where its eigenvalue crosses zero
-    axisymmetric_load: float = None
-    eigenvalues_at_fold: dict = None
+    load: float = None               # the load (T, Pa or N) where its eigenvalue crosses zero
 
     @property
     def asymmetric(self):
         return self.mode is not None
 
 
-def contact_stiffness(fm, indenter, U, n):
+def contact_stiffness(fm, indenter, U):
     """The indenter's contact in mode n >= 1: each top-face node is a ring whose penalty
     energy k s(r) H(g) is the ring average of the 3-D one, so a perturbation c cos(n theta) of
     its gap (and a cos(n theta) of its radius, through the rim weight s) costs half the
     axisymmetric second derivative. The rigid, guided indenter does not tilt: for n >= 1 its
-    height couples to nothing (cos(n theta) averages to zero)."""
+    height couples to nothing (cos(n theta) averages to zero). Left out: the second-order change
+    of a rim node's radius by b sin(n theta) e_theta (b^2 / 2r, through the rim weight s(r))."""
     r, z = indenter.current(U)
     g = z - U[indenter.n]
     act = (g > 0) & (r < indenter.radius)
@@ -101,14 +100,11 @@ def contact_stiffness(fm, indenter, U, n):
     return sp.coo_matrix((vals, (rows, cols)), shape=(N, N)).tocsr()
 
 
-def _crossing(path, fm, n, pressure_of, lo, hi, extra_of=lambda p, n: None):
+def _crossing(path, ev, n, lo, hi, e_lo, e_hi):
     """Bisect path indices [lo stable, hi unstable] for mode n; the zero crossing's load."""
-    ev = lambda k: fm.lowest_eigenvalue(path[k].u[:fm.model.ndofs], n,   # noqa: E731
-                                        pressure_of(path[k]), extra_of(path[k], n))
-    e_lo, e_hi = ev(lo), ev(hi)
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        e_mid = ev(mid)
+        e_mid = ev(mid, n)
         if e_mid < 0:
             hi, e_hi = mid, e_mid
         else:
@@ -117,30 +113,39 @@ def _crossing(path, fm, n, pressure_of, lo, hi, extra_of=lambda p, n: None):
     return (1 - w) * path[lo].lam + w * path[hi].lam
 
 
-def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES):
+def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
     """Check a ``SnapResult`` from ``loading.critical_load`` (load "field" or "pressure") or
-    ``reading.blocking_force`` (load "force", the indenter pressing at ``pressure``)."""
-    fm = FourierModes(fab.model)
-    path = snap.path
+    ``reading.blocking_force`` (load "force", the indenter pressing at ``pressure``);
+    ``fm``: the design's FourierModes, if the caller has one."""
+    fm = fm or FourierModes(fab.model)
+    path, ndofs = snap.path, fab.model.ndofs
     fold = int(np.argmax([abs(p.lam) for p in path]))
     # ``critical_load`` drives the pressure against the state: dP = -sign(pole) lam
-    against = -np.sign(fab.pole_deflection(path[0].u[:fab.model.ndofs]))
+    against = -np.sign(fab.pole_deflection(path[0].u[:ndofs]))
     pressure_of = (lambda p: against * p.lam) if load == "pressure" else (lambda p: pressure)
-    extra_of = lambda p, n: None                                      # noqa: E731
+    contact = {}
     if load == "force":
         from dotfe.reading import _Indenter
         indenter = _Indenter(fab, pressure)
-        extra_of = lambda p, n: contact_stiffness(fm, indenter, p.u, n)   # noqa: E731
-    ev = lambda p, n: fm.lowest_eigenvalue(p.u[:fab.model.ndofs], n,   # noqa: E731
-                                           pressure_of(p), extra_of(p, n))
-    at_fold = {n: ev(path[fold], n) for n in modes}
-    result = PathStability(axisymmetric_load=snap.critical_load if load != "force"
-                           else snap.blocking_force, eigenvalues_at_fold=at_fold)
-    first = None
-    for n in (n for n in modes if at_fold[n] < 0):
-        if ev(path[0], n) < 0:
+
+    def ev(k, n):
+        """Lowest omega^2 of mode n at path point k (the contact matrix built once a point)."""
+        extra = None
+        if load == "force":
+            if k not in contact:
+                contact[k] = contact_stiffness(fm, indenter, path[k].u)
+            extra = contact[k]
+        return fm.lowest_eigenvalue(path[k].u[:ndofs], n, pressure_of(path[k]), extra)
+
+    result, first = PathStability(), None
+    for n in modes:
+        e_fold = ev(fold, n)
+        if e_fold >= 0:
+            continue
+        e_start = ev(0, n)
+        if e_start < 0:
             continue                    # unstable from the start: not an onset on this path
-        value = _crossing(path, fm, n, pressure_of, 0, fold, extra_of)
+        value = _crossing(path, ev, n, 0, fold, e_start, e_fold)
         if first is None or abs(value) < abs(first[1]):
             first = (n, value)
     if first:

@@ -29,8 +29,6 @@ an imperfection of the axisymmetric state that this check does not include: near
 instability the true state departs from axisymmetry before the eigenvalue reaches zero. The
 indenter's contact enters through ``asymmetric.contact_stiffness``.
 """
-from dataclasses import dataclass
-
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -102,16 +100,6 @@ def _volume_second_variation(du, v, w):
              + dr * (c1 * a2 + c2 * a1) + n * dr * (c1 * b2 + c2 * b1)
              + r * (c1 * da2 + c2 * da1))
     return (2.0 if n == 0 else 1.0) * np.pi * value
-
-
-@dataclass
-class ModeStability:
-    """The lowest omega^2 of K_n per mode (< 0 is unstable)."""
-    eigenvalues: dict            # n -> scaled lowest eigenvalue
-
-    @property
-    def unstable(self):
-        return sorted(n for n, ev in self.eigenvalues.items() if ev < 0)
 
 
 class FourierModes:
@@ -230,6 +218,3 @@ class FourierModes:
         """Signed lowest frequency (Hz): negative for an unstable mode (its growth rate)."""
         w2 = self.lowest_eigenvalue(u0, n, pressure)
         return float(np.sign(w2) * np.sqrt(abs(w2)) / (2 * np.pi))
-
-    def check(self, u0, modes=range(1, 9), pressure=0.0):
-        return ModeStability({n: self.lowest_eigenvalue(u0, n, pressure) for n in modes})

@@ -240,7 +240,7 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
         if snap is None:
             continue
         ps = run(f"azimuthal modes along the {name} path", path_stability, fab, snap, load,
-                 0.0, tuple(modes))
+                 0.0, tuple(modes), fm)
         if ps is not None and ps.asymmetric:
             setattr(res, mode_key, ps.mode)
             setattr(res, value_key, round(abs(ps.load) * to_unit, digits))

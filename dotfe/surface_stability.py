@@ -14,8 +14,8 @@ from dotfe.azimuthal import FourierModes
 from dotfe.characterize import CAREFUL_FABRICATION, CAREFUL_TRACE
 from dotfe.continuation import ContinuationFailure
 from dotfe.design import DotDesign
-from dotfe.fabrication import fabricate
-from dotfe.loading import critical_load
+from dotfe.fabrication import NoBump, fabricate
+from dotfe.loading import SurfaceInstability, critical_load
 
 MODES = 8
 KEYS = ("azimuthal_frequency_on_Hz", "wrinkled", "asymmetric_mode_writing",
@@ -35,8 +35,12 @@ def from_characterization(res):
 
 
 def _twice(fn, *args, careful):
+    """fn, and once more carefully where it fails, as ``characterize`` does (not for a plate
+    that makes no bump or a surface instability: those are answers, not numerical trouble)."""
     try:
         return fn(*args)
+    except (NoBump, SurfaceInstability):
+        raise
     except _TROUBLE:
         return fn(*args, **careful)
 
@@ -50,7 +54,7 @@ def stability_keys(point, material, mesh):
         fm = FourierModes(fab.model)
         freqs = [round(fm.lowest_frequency(fab.u_on, n), 2) for n in range(1, MODES + 1)]
         snap = _twice(critical_load, fab, fab.u_on, "field", careful=CAREFUL_TRACE)
-        ps = path_stability(fab, snap, "field", 0.0, tuple(range(1, MODES + 1)))
+        ps = path_stability(fab, snap, "field", 0.0, tuple(range(1, MODES + 1)), fm)
     except (ValueError, ArithmeticError, RuntimeError) as err:
         return {"stability_failure": str(err)}
     return {"azimuthal_frequency_on_Hz": freqs, "wrinkled": any(f < 0 for f in freqs),

@@ -142,7 +142,7 @@ def test_contact_in_a_mode_is_half_the_axisymmetric_contact(default_dot):
     _, k_shell, _ = indenter.shell(U[:n], 0.0)
     contact = (k_all[:n, :n] - k_shell).toarray()
     fm = FourierModes(default_dot.model)
-    mode = contact_stiffness(fm, indenter, U, 2)
+    mode = contact_stiffness(fm, indenter, U)
     plate = default_dot.model.plate
     two = np.r_[plate.r_dofs, plate.z_dofs]
     three = np.r_[fm.from_axisymmetric(0)[plate.r_dofs], fm.from_axisymmetric(1)[plate.z_dofs]]
