@@ -24,8 +24,8 @@ def register(sub):
     p.add_argument("--model", choices=("auto", "stepped", "slots"), default="auto",
                    help=f"stepped: every pulse time-stepped; slots: per-dot dynamic thresholds "
                    f"(fast); auto: stepped up to {STEPPED_UP_TO} refreshes")
-    p.add_argument("--power-loss-ms", type=float, metavar="T", help="cut the power T ms into "
-                   "the first refresh, then power up and recover")
+    p.add_argument("--power-loss-ms", type=_not_negative, metavar="T", help="cut the power T "
+                   "ms into the first refresh, then power up and recover")
     p.add_argument("--config", metavar="FILE", help="device configuration (YAML); default: shipped")
     p.add_argument("--surface", metavar="FILE", help="response surface (default: the shipped one)")
     p.add_argument("--plot", metavar="FILE", help="write the timeline (chamber pressure, coil "
@@ -33,6 +33,17 @@ def register(sub):
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run)
     return p
+
+
+def _not_negative(text):
+    import argparse
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of ms, got {text!r}") from None
+    if not value >= 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0 ms, got {text}")
+    return value
 
 
 def _text(args):
@@ -68,10 +79,15 @@ def run(args):
         translation = translate(text, grade=args.grade or 1, table=args.table)
     except UntranslatableError as err:
         raise err.with_hint("the display shows only what the table translates") from None
+    if args.plot:
+        from controller.timeline_plot import check_plot_path
+        check_plot_path(args.plot)
+        if args.model == "slots":
+            raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
     display = _display(args)
     lines = pages(translation, display.cells_per_line)[:args.lines]
     model = args.model if args.model != "auto" else (
-        "stepped" if len(lines) <= STEPPED_UP_TO else "slots")
+        "stepped" if len(lines) <= STEPPED_UP_TO or args.plot else "slots")
     start = time.perf_counter()
     results, recovery = [], None
     for k, cells in enumerate(lines):

@@ -107,6 +107,8 @@ class Display:
     def refresh(self, target_on, model="stepped", power_loss_at=None):
         if model not in ("stepped", "slots"):
             raise ValueError(f"model must be 'stepped' or 'slots', not {model!r}")
+        if power_loss_at is not None and not power_loss_at >= 0:
+            raise ValueError(f"the power loss time must be >= 0 s, got {power_loss_at!r}")
         target = np.asarray(target_on, bool)
         plan = self.firmware.plan(self.belief, target)
         self.pending = target.copy()                   # journaled before anything moves
@@ -115,6 +117,8 @@ class Display:
         record = self.firmware.execute(plan, plant, self.clock, power_loss_at)
         initial = self.on.copy()
         run = None
+        if record.interrupted_at is not None:
+            model = "stepped"          # a pulse cut short is beyond the slot model's windows
         if model == "stepped":
             run = self.line.simulate(record.pulses, record.valves, max(record.end, 1e-6),
                                      initial, initial_gauge=self.gauge)
@@ -149,8 +153,8 @@ class Display:
         return [int(d) for d in self._weak if self.on[d]], None
 
     def _play_slots(self, record, plant, on):
-        for t, polarity, dots in record.slots:
-            on = self.slot_model.apply(on, dots, polarity, plant.gauge(t))
+        for t, polarity, dots, pressure in record.slots:
+            on = self.slot_model.apply(on, dots, polarity, pressure)
         return on
 
     def power_up(self, model="stepped"):

@@ -66,7 +66,7 @@ class Plan:
 class Record:
     """What the firmware did in one refresh, in the refresh's own time (s from its start)."""
     phases: list = field(default_factory=list)       # (name, start, end)
-    slots: list = field(default_factory=list)        # (t, polarity, dots)
+    slots: list = field(default_factory=list)        # (t, polarity, dots, chamber dP Pa)
     pulses: list = field(default_factory=list)       # cell.line.Pulse
     samples: list = field(default_factory=list)      # (t, sensor reading Pa)
     valves: list = field(default_factory=list)       # (t, valve, open)
@@ -107,10 +107,8 @@ class Firmware:
         self.erase_level, self.read_level = chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure
         self.unit = line.crosstalk * slot_model.peak_current
         max_coils = coils.limits.max_simultaneous_coils
-        self.erase_limits = _limits(line.dots, slot_model.thresholds(self.erase_level), -1, self.cfg, max_coils)
-        self.set_limits = _limits(line.dots, slot_model.thresholds(self.read_level), +1, self.cfg, max_coils)
-        for level in (self.erase_level, self.read_level):   # the slots' pressures, ahead of time
-            slot_model.prepare(level - self.cfg.settle_band, level + self.cfg.settle_band)
+        self.erase_limits = self._band_limits(self.erase_level, -1, max_coils)
+        self.set_limits = self._band_limits(self.read_level, +1, max_coils)
         width = slot_model.width
         self.slot_period = self._ticks(width + line.drive.decay_time(width) + coils.pulse.slot_gap)
         self.dot_settle = self._ticks(SETTLE_PERIODS * 2 * np.pi / line.dots.snap.omega.min())
@@ -120,6 +118,19 @@ class Firmware:
                                      / coils.limits.max_coil_temperature_rise)
         self.last_fired = np.full(len(line.dots), -np.inf)      # absolute device time (s)
         self._traces = {}        # sensor traces per chamber segment (the run kept alive by it)
+
+    def _band_limits(self, level, polarity, max_coils):
+        """The phase's limits over every pressure its slots can fire at: the level plus or
+        minus the settle band and half the sensor's resolution (the worst of each)."""
+        reach = self.cfg.settle_band + 0.5 * self.cfg.sensor_resolution
+        self.slot_model.prepare(level - reach, level + reach)
+        band = [_limits(self.line.dots, self.slot_model.thresholds(p), polarity, self.cfg,
+                        max_coils) for p in np.linspace(level - reach, level + reach, 9)]
+        return scheduler.PhaseLimits(
+            polarity=polarity, need=max(b.need for b in band),
+            allow_down=np.min([b.allow_down for b in band], axis=0),
+            allow_up=np.min([b.allow_up for b in band], axis=0), max_coils=max_coils,
+            ceiling=min(b.ceiling for b in band))
 
     def energy(self, pulses):
         """Energy (J) the pulses draw from the rail (a pulse cut by a power loss draws less)."""
@@ -226,7 +237,7 @@ class Firmware:
             self._alive(t)
             cut = width if self._loss is None else min(width, self._loss - t)
             self._record.pulses += [Pulse(int(d), t, cut, polarity) for d in dots]
-            self._record.slots.append((t, polarity, list(dots)))
+            self._record.slots.append((t, polarity, list(dots), self._plant.gauge(t)))
             self.last_fired[dots] = self._clock + t
             if cut < width:                 # the power goes during this pulse: it is cut short
                 raise PowerLost(self._loss)

@@ -18,8 +18,8 @@ def refresh_summary(result):
         "slots": plan.slots, "naive_slots": plan.naive_slots,
         "phases": [{"name": n, "start_ms": round(a * 1e3, 3), "end_ms": round(b * 1e3, 3)}
                    for n, a, b in rec.phases],
-        "slot_list": [{"t_ms": round(t * 1e3, 3), "polarity": p,
-                       "dots": [dot_name(d) for d in dots]} for t, p, dots in rec.slots],
+        "slot_list": [{"t_ms": round(t * 1e3, 3), "polarity": p, "chamber_kPa": round(dp / 1e3, 3),
+                       "dots": [dot_name(d) for d in dots]} for t, p, dots, dp in rec.slots],
         "refresh_time_ms": round(result.refresh_time * 1e3, 3),
         "energy_mJ": round(result.energy * 1e3, 3),
         "peak_current_A": round(result.peak_current, 3),
@@ -45,7 +45,8 @@ def summary(translation, lines, results, recovery, display, model, wall):
         "device_time_s": round(device_time, 6),
         "energy_J": round(sum(r.energy for r in results)
                           + (recovery.energy if recovery else 0.0), 6),
-        "peak_current_A": round(max((r.peak_current for r in results), default=0.0), 3),
+        "peak_current_A": round(max((r.peak_current for r in results + [recovery] if r),
+                                    default=0.0), 3),
         "simulation_wall_s": round(wall, 4),
         "speed_ratio": round(device_time / wall, 3) if wall > 0 else None,
     }

@@ -10,7 +10,8 @@ A slot is legal when
   field) in the direction that would flip it away from what it must show. Dots still waiting
   for their own pulse in this phase are exempt in their target direction (an early snap is the
   snap they need); dots of unknown state (after a power loss) are protected both ways;
-- no coil fires twice within its cool-down (the coil-heating duty limit).
+and the firmware (not the packer) holds a slot back until its coils have cooled down (the
+coil-heating duty limit).
 
 The packer is greedy: dots in a spread order (the phase's dots cut into ``max_coils`` runs, one
 pick from each run per slot, so slot-mates sit far apart), each slot takes every next dot that
@@ -57,7 +58,7 @@ def _violations(field, belief, waiting, limits):
 
 @numba.njit(cache=True)
 def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, ceiling, allow_down,
-                      allow_up, max_coils, ready):
+                      allow_up, max_coils):
     """The greedy slot (see pack) in compiled form: indices of ``order`` taken, -1 padded."""
     n = unit.shape[0]
     field = np.zeros(n)
@@ -68,8 +69,6 @@ def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, ceiling, all
     for d in order:
         if count == max_coils:
             break
-        if not ready[d]:
-            continue
         for i in range(n):
             trial[i] = field[i] + polarity * unit[i, d]
         in_slot[d] = True
@@ -93,17 +92,17 @@ def _fill_slot_kernel(order, unit, belief, waiting, polarity, need, ceiling, all
     return chosen[:count]
 
 
-def _fill_slot(order, unit, belief, waiting, limits, ready):
+def _fill_slot(order, unit, belief, waiting, limits):
     """One legal slot from ``order`` (dots not yet written), greedily; unit: T per coil."""
     chosen = _fill_slot_kernel(np.asarray(order, np.int64), unit, belief, waiting,
                                float(limits.polarity), float(limits.need),
                                float(limits.ceiling), limits.allow_down,
-                               limits.allow_up, int(limits.max_coils), ready)
+                               limits.allow_up, int(limits.max_coils))
     return [int(d) for d in chosen]
 
 
 def _why_alone_fails(d, unit, belief, waiting, limits):
-    own = unit[d, d] * limits.polarity * limits.polarity    # toward its target
+    own = unit[d, d]                 # toward its target, whatever the polarity
     if own < limits.need:
         return (f"its own coil gives {own * 1e3:.1f} mT, under the {limits.need * 1e3:.1f} mT "
                 "the line's largest critical field needs (field margin)")
@@ -117,25 +116,22 @@ def _why_alone_fails(d, unit, belief, waiting, limits):
     return f"its coil alone would flip dot {int(bad[0])} by crosstalk"
 
 
-def pack(dots, unit, belief, limits, ready=None):
+def pack(dots, unit, belief, limits):
     """Slots (lists of dot indices) writing ``dots`` in one phase.
 
     unit: (n, n) field (T) at dot i when coil j fires alone with polarity +1 (the crosstalk
     matrix times the pulse's peak current); belief: ON / OFF / UNKNOWN of every dot before the
-    phase; ready: coils allowed to fire in this phase (the cool-down), default all."""
+    phase."""
     belief = np.array(belief, np.int64)
     waiting = np.zeros(len(belief), bool)
     waiting[list(dots)] = True
-    ready = np.ones(len(belief), bool) if ready is None else np.asarray(ready, bool)
     unit = np.ascontiguousarray(unit, float)
     order = spread_order(dots, limits.max_coils)
     slots = []
     while order:
-        chosen = _fill_slot(order, unit, belief, waiting, limits, ready)
+        chosen = _fill_slot(order, unit, belief, waiting, limits)
         if not chosen:
             d = order[0]
-            if not ready[d]:
-                raise SchedulingError(f"dot {d}'s coil has not cooled down yet (duty limit)")
             raise SchedulingError(f"dot {d} cannot be written: "
                                   + _why_alone_fails(d, unit, belief, waiting, limits))
         slots.append(chosen)

@@ -28,11 +28,16 @@ def timeline_data(results, step=2e-5):
     return np.concatenate(ts), np.concatenate(gauge), np.concatenate(current), np.vstack(states)
 
 
-def plot_timeline(results, display, path):
-    """Write the timeline of ``results`` (display.RefreshResult) to PNG ``path``."""
+def check_plot_path(path):
     path = Path(path)
     if path.is_dir() or not path.parent.is_dir():
         raise ValueError(f"--plot {path}: needs a file name in an existing directory")
+    return path
+
+
+def plot_timeline(results, display, path):
+    """Write the timeline of ``results`` (display.RefreshResult) to PNG ``path``."""
+    path = check_plot_path(path)
     t, gauge, current, states = timeline_data(results)
     plt = _pyplot()
     fig, (a, b, c) = plt.subplots(3, 1, figsize=(10, 8), sharex=True,

@@ -82,3 +82,10 @@ def test_plot_writes_a_png_of_the_timeline(typed, tmp_path):
     assert code == 0 and out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     code, err = typed("ab", "--plot", str(tmp_path))
     assert code == 2 and "file name" in err.err
+
+
+def test_a_negative_power_loss_time_is_refused(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["type", "ab", "--power-loss-ms", "-1"])
+    err = capsys.readouterr().err
+    assert stop.value.code == 2 and ">= 0 ms" in err and err.count("\n") == 1
