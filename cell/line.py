@@ -211,11 +211,16 @@ class Line:
                        self.drive, self.crosstalk, current, self.chamber_of, passes, converged,
                        chambers.largest_change(base, current))
 
+    @property
+    def settle_time(self):
+        """How long the dots are followed after a pulse: SETTLE_PERIODS of the slowest one."""
+        return SETTLE_PERIODS * 2 * np.pi / self.dots.snap.omega.min()
+
     def _followed(self, pulses):
         """Per dot, the intervals (t0, t1, pulses) in which pulses can move it, overlapping
         ones merged: a pulse whose field bound reaches ACTIVE_FRACTION of the dot's B_c, from
         its start to SETTLE_PERIODS natural periods after its current has decayed."""
-        settle = SETTLE_PERIODS * 2 * np.pi / self.dots.snap.omega.min()
+        settle = self.settle_time
         reach = np.abs(self.crosstalk) * (self.drive.voltage / self.drive.resistance) \
             > ACTIVE_FRACTION * self.dots.critical_field_at_rest[:, None]
         out = [[] for _ in range(len(self.dots))]

@@ -26,7 +26,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cell.line import SETTLE_PERIODS
 
 BISECTIONS = 14            # a bracket of 12 % refined to 1e-5 of B_c
 PRESSURE_NODE = 500.0      # Pa: B_c changes by ~0.5 % of itself over a node at -45 kPa
@@ -52,7 +51,7 @@ class SlotModel:
         self.peak_current = float(drive.current(width, width))
         snap = line.dots.snap
         self.dt = snap.time_step()
-        span = width + drive.decay_time(width) + SETTLE_PERIODS * 2 * np.pi / snap.omega.min()
+        span = width + drive.decay_time(width) + line.settle_time
         self.times = np.arange(int(np.ceil(span / self.dt)) + 1) * self.dt
         self.shape = drive.current(self.times, width) / self.peak_current
         self._cache = {}

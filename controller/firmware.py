@@ -8,7 +8,7 @@ pressure sensor, and drives the valves and the coils' H-bridges:
     ERASE     the erase slots, one every slot period, field down (ON -> OFF)
     PRESSURE  supply valve open until the sensor reads the read level (settled)   [if erased]
     SET       the set slots, field up (OFF -> ON), at the read level (checked by the sensor)
-    SETTLE    the dots ring down (SETTLE_PERIODS natural periods), then READ: the line is shown
+    SETTLE    the dots ring down (``Line.settle_time``), then READ: the line is shown
 
 A settle is declared when ``settle_samples`` consecutive sensor samples lie within
 ``settle_band`` of the level; a chamber that does not settle within ``settle_timeout`` is a
@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cell.line import SETTLE_PERIODS, Pulse
+from cell.line import Pulse
 from coils.config import _check, _unit
 from controller import scheduler
 from controller.plant import sensor_reading
@@ -111,7 +111,7 @@ class Firmware:
         self.set_limits = self._band_limits(self.read_level, +1, max_coils)
         width = slot_model.width
         self.slot_period = self._ticks(width + line.drive.decay_time(width) + coils.pulse.slot_gap)
-        self.dot_settle = self._ticks(SETTLE_PERIODS * 2 * np.pi / line.dots.snap.omega.min())
+        self.dot_settle = self._ticks(line.settle_time)
         self.pulse_energy, copper = _pulse_energy(line.drive, width)
         # duty limit: a coil's steady rise, energy x rate x R_th, stays under the allowed rise
         self.cool_down = self._ticks(copper * coils.session.thermal_resistance_K_per_W
