@@ -23,6 +23,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from cell.line import SETTLE_PERIODS
+
 from cell.dots import DotArray
 
 PRESSURE_POINTS = 37
@@ -198,7 +200,9 @@ def best_operating_point(dots, crosstalk, full_current, simultaneous):
 
 def min_pulse_width(dots, drive, own_field_per_ampere, pressure, direction="on_to_off",
                     lo=0.5e-6, hi=2e-3, iterations=24):
-    """Shortest full-rail pulse (s) that snaps dot 0 at chamber pressure dP (Pa), or None."""
+    """Shortest full-rail pulse (s) that snaps dot 0 at chamber pressure dP (Pa), or None.
+    Bisection in the width: it takes a longer pulse to write whenever a shorter one does,
+    which an underdamped dot that rebounds can break (``cell.slot_model``)."""
     snap = dots.snap.subset([0])
     b0 = dots.critical_field_at_rest[0]
     sign = 1.0 if direction == "on_to_off" else -1.0    # toward OFF is field down
@@ -208,7 +212,7 @@ def min_pulse_width(dots, drive, own_field_per_ampere, pressure, direction="on_t
     if np.isnan(x0[0]):
         return 0.0                                         # the pressure alone snaps it
     dt = snap.time_step()
-    settle = 12 * 2 * np.pi / snap.omega[0]
+    settle = SETTLE_PERIODS * 2 * np.pi / snap.omega[0]
 
     def writes(width):
         t = np.arange(int((width + drive.decay_time(width) + settle) / dt)) * dt
