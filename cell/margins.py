@@ -23,9 +23,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from cell.line import SETTLE_PERIODS
-
 from cell.dots import DotArray
+from cell.line import SETTLE_PERIODS
 
 PRESSURE_POINTS = 37
 AMPLITUDE_POINTS = 21
