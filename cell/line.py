@@ -83,6 +83,15 @@ class Drive:
                            0.0)
         return np.where(t < 0, 0.0, np.where(t <= width, rise, after))
 
+    def energy(self, width, points=4000):
+        """(energy drawn from the rail, energy burnt in coil and switches) of one pulse (J):
+        the rail gives V I during the pulse and takes V I back through the diodes after it."""
+        t = np.linspace(0.0, width + self.decay_time(width), points)
+        i = self.current(t, width)
+        sign = np.where(t <= width, 1.0, -1.0)
+        return (float(self.voltage * np.trapezoid(sign * i, t)),
+                float(self.resistance * np.trapezoid(i * i, t)))
+
     def decay_time(self, width):
         i_end = self.voltage / self.resistance * (1.0 - np.exp(-width / self.tau))
         back = (self.voltage + 2 * self.diode_drop) / self.resistance
@@ -124,11 +133,18 @@ class LineRun:
 
     def states_at(self, t):
         """ON (True) / OFF of every dot at time t (s), from the snap events."""
-        on = self.initial_on.copy()
-        for when, dot, direction, _ in sorted(self.snaps):
-            if when <= t:
-                on[dot] = direction == "off_to_on"
-        return on
+        return self.states_over(np.array([t]))[0]
+
+    def states_over(self, times):
+        """ON / OFF of every dot at each of the increasing ``times`` (s): (len, n_dots)."""
+        out = np.empty((len(times), len(self.initial_on)), bool)
+        on, events, k = self.initial_on.copy(), sorted(self.snaps), 0
+        for j, t in enumerate(times):
+            while k < len(events) and events[k][0] <= t:
+                on[events[k][1]] = events[k][2] == "off_to_on"
+                k += 1
+            out[j] = on
+        return out
 
     def coil_currents(self, t):
         """Current (A) of every coil at times t (s): (len(t), n_coils)."""

@@ -112,7 +112,7 @@ class Firmware:
         width = slot_model.width
         self.slot_period = self._ticks(width + line.drive.decay_time(width) + coils.pulse.slot_gap)
         self.dot_settle = self._ticks(line.settle_time)
-        self.pulse_energy, copper = _pulse_energy(line.drive, width)
+        self.pulse_energy, copper = line.drive.energy(width)
         # duty limit: a coil's steady rise, energy x rate x R_th, stays under the allowed rise
         self.cool_down = self._ticks(copper * coils.session.thermal_resistance_K_per_W
                                      / coils.limits.max_coil_temperature_rise)
@@ -137,7 +137,7 @@ class Firmware:
         full = self.slot_model.width
         cut = [p.width for p in pulses if p.width < full]
         return (len(pulses) - len(cut)) * self.pulse_energy + sum(
-            _pulse_energy(self.line.drive, w)[0] for w in cut)
+            self.line.drive.energy(w)[0] for w in cut)
 
     def _ticks(self, seconds):
         return math.ceil(seconds / self.cfg.tick - 1e-9) * self.cfg.tick
@@ -245,14 +245,3 @@ class Firmware:
         self._record.phases.append((name, t0, t))
         return t
 
-
-def _pulse_energy(drive, width, points=4000):
-    """(energy drawn from the rail, energy burnt in the coil) of one pulse (J): the rail gives
-    V I during the pulse and takes V I back through the diodes during the decay."""
-    end = width + drive.decay_time(width)
-    t = np.linspace(0.0, end, points)
-    i = drive.current(t, width)
-    sign = np.where(t <= width, 1.0, -1.0)
-    drawn = drive.voltage * np.trapezoid(sign * i, t)
-    copper = drive.resistance * np.trapezoid(i * i, t)
-    return float(drawn), float(copper)

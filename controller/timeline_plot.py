@@ -23,7 +23,7 @@ def timeline_data(results, step=2e-5):
         ts.append(offset + t)
         gauge.append(np.interp(t, r.run.chamber.t, r.run.pressure) / 1e3)
         current.append(np.abs(r.run.coil_currents(t)).sum(axis=1))
-        states.append(np.array([r.run.states_at(x) for x in t]))
+        states.append(r.run.states_over(t))
         offset += end
     return np.concatenate(ts), np.concatenate(gauge), np.concatenate(current), np.vstack(states)
 

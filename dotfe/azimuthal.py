@@ -114,7 +114,7 @@ class FourierModes:
                                  intorder=INTORDER)
         self._dV = kin.volume_weight(self.basis) / (2.0 * np.pi)   # R dR dZ
         self._nodes = self.basis.doflocs
-        self._mass = {}
+        self._mass, self._reduced_mass, self._gradients, self._transforms = {}, {}, {}, {}
 
     def _state(self, u0):
         """The axisymmetric F0 at the quadrature points and its two tangents."""
@@ -125,7 +125,9 @@ class FourierModes:
     def stiffness(self, u0, n, pressure=0.0):
         """K_n (csr, 3-component dofs a, b, c) at state u0 (the axisymmetric dofs)."""
         Ac, As = self._state(u0)
-        Bc, Bs = _mode_gradients(self.basis, n)
+        if n not in self._gradients:
+            self._gradients[n] = _mode_gradients(self.basis, n)
+        Bc, Bs = self._gradients[n]
         weight = (2.0 if n == 0 else 1.0) * np.pi * self._dV
         ke = (np.einsum("cieq,cdeq,djeq,eq->ije", Bc, Ac, Bc, weight)
               + (np.einsum("cieq,cdeq,djeq,eq->ije", Bs, As, Bs, weight) if n else 0.0))
@@ -180,8 +182,15 @@ class FourierModes:
 
     def reduce(self, Kn, n):
         """K_n on the free dofs, with n = 1's axis condition a = -b as a change of variables."""
+        T = self._transform(n)
+        return (T.T @ Kn @ T).tocsc()
+
+    def _transform(self, n):
+        """The free-dof map T of mode n (u = T u_free), built once per n."""
+        if n in self._transforms:
+            return self._transforms[n]
         held, axis = self.held_dofs(n)
-        N = Kn.shape[0]
+        N = self.basis.N
         T = sp.identity(N, format="lil")
         drop = set(held.tolist())
         if n == 1:          # b on the axis is -a there: its column moves onto a's
@@ -191,17 +200,18 @@ class FourierModes:
                 T[ib, ia] = -1.0
                 drop.add(int(ib))
         keep = np.array(sorted(set(range(N)) - drop))
-        T = T.tocsr()[:, keep]
-        return (T.T @ Kn @ T).tocsc()
+        self._transforms[n] = T.tocsr()[:, keep]
+        return self._transforms[n]
 
     def mass(self, n, density=REFERENCE_DENSITY):
         """Mode n's consistent mass, rho int (a^2 cos^2 + b^2 sin^2 + c^2 cos^2) dV (csr)."""
-        if n not in self._mass:
+        key = (n == 0, density)               # the same matrix for every n >= 1
+        if key not in self._mass:
             phi = np.array([np.asarray(p[0]) for p in self.basis.basis])   # (nb, 3, e, q)
             weight = (2.0 if n == 0 else 1.0) * np.pi * self._dV * density
             me = np.einsum("iceq,jceq,eq->ije", phi, phi, weight)
-            self._mass[n] = self._assemble(me)
-        return self._mass[n]
+            self._mass[key] = self._assemble(me)
+        return self._mass[key]
 
     def lowest_eigenvalue(self, u0, n, pressure=0.0, extra=None):
         """Lowest omega^2 (rad^2/s^2, at the reference density) of K_n phi = omega^2 M_n phi on
@@ -209,7 +219,9 @@ class FourierModes:
         ``extra``: a matrix added to K_n (the indenter's contact, ``asymmetric``)."""
         Kn = self.stiffness(u0, n, pressure)
         Kr = self.reduce(Kn if extra is None else Kn + extra, n)
-        Mr = self.reduce(self.mass(n), n)
+        if n not in self._reduced_mass:
+            self._reduced_mass[n] = self.reduce(self.mass(n), n)
+        Mr = self._reduced_mass[n]
         Kr = 0.5 * (Kr + Kr.T)
         vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", return_eigenvectors=False)
         return float(vals[0])
