@@ -51,7 +51,7 @@ def main():
                               cell=dataclasses.replace(cfg.cell,
                                                        chamber_layout=args.chamber_layout))
     t0 = time.perf_counter()
-    from cell.surface import ResponseSurface
+    from dotfe.surface import ResponseSurface
     line = Line.build(cfg, ResponseSurface.load(args.surface))
     built = time.perf_counter() - t0
     n = len(line.dots)

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from cell.chambers import LAYOUTS
 from cell.dots import DynamicsConfig, ScatterConfig
 from cell.pneumatics import ChamberConfig
-from coils.config import _check, _unit
+from dotfe.units import check, unit
 
 
 @dataclass(frozen=True)
@@ -14,10 +14,10 @@ class ReadingConfig:
     """A reading finger. 50 mN: the normal force of an index finger reading braille, the
     figure behind the standard's blocking-force minimum (paper section 2, after Runyan and
     Blazie 2011)."""
-    finger_force: float = field(default=50e-3, metadata=_unit("mN"))
+    finger_force: float = field(default=50e-3, metadata=unit("mN"))
 
     def __post_init__(self):
-        _check(self, [("finger_force", lambda v: v > 0, "positive")])
+        check(self, [("finger_force", lambda v: v > 0, "positive")])
 
 
 @dataclass(frozen=True)
@@ -32,5 +32,5 @@ class CellConfig:
     reading: ReadingConfig = field(default_factory=ReadingConfig)
 
     def __post_init__(self):
-        _check(self, [("chamber_layout", lambda v: v in LAYOUTS,
+        check(self, [("chamber_layout", lambda v: v in LAYOUTS,
                        f"one of {', '.join(map(repr, LAYOUTS))}")])

@@ -3,7 +3,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cell.design_space import MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
+from dotfe.design import MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
 
 _PRESSURE_THICKNESS_MM = (0.1, 0.15, 0.2, 0.25, 0.3)   # curves of Figure 4a-b
 _PRESSURE_PRESTRETCH = 0.15                              # the paper's Figure 4 pre-stretch
@@ -139,7 +139,7 @@ def _assist_map(space, ax, fig):
 
 def plot_design_space(space, directory, surface=None):
     """Write the four figures into ``directory``; returns their paths."""
-    from cell.surface import ResponseSurface
+    from dotfe.surface import ResponseSurface
     plt = _pyplot()
     surface = surface or ResponseSurface.load(space.surface_path)
     out = Path(directory)

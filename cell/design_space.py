@@ -1,7 +1,7 @@
 """The design space of a dot: which (t, lambda) meet the braille constraints, with and without
 the pneumatic assist, read from a response surface (never from the FE solver).
 
-Constraints (``cell.spec``, cited there): dot height 0.4 to 0.9 mm (the top surface's pole
+Constraints (``dotfe.design``, cited there): dot height 0.4 to 0.9 mm (the top surface's pole
 rise, what a finger feels), blocking force >= 50 mN, critical field <= 500 mT in both
 directions. The assist (paper section 3.3, "Design improvement using a pneumatic system"):
 suction under the dots while erasing (ON -> OFF), overpressure while setting (OFF -> ON) and
@@ -12,8 +12,9 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from cell.spec import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
-from cell.surface import SurfaceRangeError
+from dotfe.design import (HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN,
+                          braille_constraints)
+from dotfe.surface import SurfaceRangeError
 
 _SEARCH_POINTS = 181          # fractions of P_cr searched for the smallest assist
 
@@ -83,15 +84,15 @@ def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM):
     point.critical_field_asymmetric_mT = record.get("critical_field_asymmetric_mT")
     dot = surface.dot(point.thickness_mm, point.prestretch, point.diameter_mm)
     b_max = MAX_CRITICAL_FIELD_MT * 1e-3
-    lo, hi = height_range_mm
     point.height_top_mm = round(dot.height * 1e3, 4)
     point.critical_pressure_kPa = round(dot.critical_pressure / 1e3, 2)
     point.critical_field_mT = round(max(dot.critical_field(0.0, d)
                                         for d in ("on_to_off", "off_to_on")) * 1e3, 1)
     point.blocking_force_mN = round(dot.blocking_force(0.0) * 1e3, 2)
-    point.height_ok = lo <= point.height_top_mm <= hi
-    point.force_ok = point.blocking_force_mN >= MIN_BLOCKING_FORCE_MN
-    point.field_ok = point.critical_field_mT <= MAX_CRITICAL_FIELD_MT
+    meets = braille_constraints(point.height_top_mm, point.critical_field_mT,
+                                point.blocking_force_mN, height_range_mm)
+    point.height_ok, point.force_ok, point.field_ok = (
+        meets["height"], meets["blocking_force"], meets["critical_field"])
     point.write_pressure_kPa = _smallest_pressure(
         dot, lambda p: max(dot.critical_field(-p, "on_to_off"),
                            dot.critical_field(p, "off_to_on")) <= b_max)

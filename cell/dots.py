@@ -4,15 +4,15 @@ thresholds read from the response surface (never from the FE solver).
 Thresholds are held as arrays over the dots so a line is evaluated at once: at a chamber
 pressure dP, every dot's B_c in each direction, its blocking force and whether the pressure
 alone snaps it. The dP dependence is each dot's surface table at fractions of its own P_cr
-(``cell.surface``), interpolated linearly.
+(``dotfe.surface``), interpolated linearly.
 """
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from cell.snap import SnapModel
-from cell.surface import SurfaceRangeError
-from coils.config import _unit
+from dotfe.surface import SurfaceRangeError
+from dotfe.units import unit
 
 
 @dataclass(frozen=True)
@@ -20,7 +20,7 @@ class ScatterConfig:
     """Manufacturing scatter of a line's dots: normal, seeded, reproducible. Design choices:
     2.5 % of the default 0.2 mm plate thickness (the order of a film applicator's gap
     tolerance) and 0.005 in pre-stretch (0.01 mm on the 1.45 mm annulus cylinder)."""
-    thickness_std: float = field(default=0.005e-3, metadata=_unit("mm"))
+    thickness_std: float = field(default=0.005e-3, metadata=unit("mm"))
     prestretch_std: float = 0.005
     seed: int = 1
 
@@ -38,7 +38,7 @@ class DynamicsConfig:
     silicone (1.16 g/cm^3) and NdFeB powder (7.6 g/cm^3): 0.813 * 1.16 + 0.187 * 7.6 = 2.36
     g/cm^3 (an estimate, not a measurement). Damping ratio 0.1: design choice (elastomer loss
     factor of order 0.1-0.2; air damping neglected)."""
-    density: float = field(default=2360.0, metadata=_unit("kg_per_m3"))
+    density: float = field(default=2360.0, metadata=unit("kg_per_m3"))
     damping_ratio: float = 0.1
 
     def __post_init__(self):

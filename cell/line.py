@@ -174,7 +174,7 @@ class Line:
     def build(cls, config, surface=None):
         """The line of a ``DeviceConfig``: scattered dots from the (shipped) surface, the
         coils' crosstalk and drive, the chambers."""
-        from cell.surface import ResponseSurface
+        from dotfe.surface import ResponseSurface
         from coils.model import coil_model
         surface = surface or ResponseSurface.load()
         coils = coil_model(config.coils)

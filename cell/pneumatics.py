@@ -26,7 +26,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from coils.config import _check, _unit   # the house rules for configuration sections
+from dotfe.units import check, open_fraction, unit
 
 # ISO 8778 standard reference atmosphere (ANR: 20 degC, 100 kPa, 65 % relative humidity), the
 # reference of ISO 6358's sonic conductance.
@@ -34,22 +34,7 @@ ANR_TEMPERATURE = 293.15      # K
 ANR_DENSITY = 1.185           # kg/m^3
 R_AIR = 287.05                # J/(kg K), dry air
 ATMOSPHERE = 101325.0         # Pa, ISO 2533 standard atmosphere at sea level
-DM3_PER_S_BAR = 1e8           # 1 dm^3/(s bar) = 1e-3 m^3 / (1e5 Pa s) = 1e-8 m^3/(s Pa)
 VALVES = ("supply", "vacuum", "vent")
-
-
-def conductance_from_dm3_s_bar(value):
-    """Sonic conductance from datasheet dm^3/(s bar) to SI m^3/(s Pa)."""
-    return float(value) / DM3_PER_S_BAR
-
-
-def conductance_to_dm3_s_bar(value):
-    """Sonic conductance from SI m^3/(s Pa) to dm^3/(s bar)."""
-    return float(value) * DM3_PER_S_BAR
-
-
-def _open_fraction(name):
-    return (name, lambda v: 0 < v < 1, "in (0, 1)")
 
 
 @dataclass(frozen=True)
@@ -58,13 +43,13 @@ class ValveConfig:
     # Sonic conductance, SI m^3/(s Pa) inside, dm^3/(s bar) at the edge (1 dm^3/(s bar) =
     # 1e-8). 0.08 dm^3/(s bar) and b = 0.4: design choice, of the order of miniature 2/2
     # solenoid valves (about 0.05-0.1 dm^3/(s bar), b 0.3-0.5); not one datasheet.
-    conductance: float = field(default=0.08e-8, metadata=_unit("dm3_per_s_bar"))
+    conductance: float = field(default=0.08e-8, metadata=unit("dm3_per_s_bar"))
     critical_ratio: float = 0.4
     subsonic_exponent: float = 0.5   # ISO 6358-1:2013 m; 0.5 is the classic ellipse
 
     def __post_init__(self):
-        _check(self, [("conductance", lambda v: v > 0, "positive"),
-                      _open_fraction("critical_ratio"),
+        check(self, [("conductance", lambda v: v > 0, "positive"),
+                      open_fraction("critical_ratio"),
                       ("subsonic_exponent", lambda v: v > 0, "positive")])
 
 
@@ -73,30 +58,30 @@ class ChamberConfig:
     """The chamber under one line of dots, its three valves and its sources."""
     # 40 cells x 6.2 mm pitch (NLS Specification 800) x 10 mm (one line spacing) x 2 mm high
     # = 4960 mm^3, rounded: design choice; add tubing dead volume here.
-    base_volume: float = field(default=5000e-9, metadata=_unit("mm3"))
+    base_volume: float = field(default=5000e-9, metadata=unit("mm3"))
     # n = 1 (isothermal), design choice: a 2 mm high chamber exchanges heat with its walls in
     # about h^2 / (pi^2 alpha) = (2 mm)^2 / (pi^2 * 2.2e-5 m^2/s) = 18 ms, shorter than a switch.
     polytropic_exponent: float = 1.0
-    temperature: float = field(default=ANR_TEMPERATURE, metadata=_unit("K"))  # room, sources
-    atmosphere_pressure: float = field(default=ATMOSPHERE, metadata=_unit("kPa"))  # absolute
+    temperature: float = field(default=ANR_TEMPERATURE, metadata=unit("K"))  # room, sources
+    atmosphere_pressure: float = field(default=ATMOSPHERE, metadata=unit("kPa"))  # absolute
     # Paper section 3.3: suction of about -60 kPa halves B_c when writing; with |dP| >= 40 kPa
     # reading and writing work across its thickness range (Fig. 4c). The read level is the
     # supply's +40 kPa (reading needs dP > 0), which also serves the OFF -> ON write.
-    supply_gauge_pressure: float = field(default=40e3, metadata=_unit("kPa"))
-    vacuum_gauge_pressure: float = field(default=-45e3, metadata=_unit("kPa"))
+    supply_gauge_pressure: float = field(default=40e3, metadata=unit("kPa"))
+    vacuum_gauge_pressure: float = field(default=-45e3, metadata=unit("kPa"))
     supply_valve: ValveConfig = field(default_factory=ValveConfig)
     vacuum_valve: ValveConfig = field(default_factory=ValveConfig)
     vent_valve: ValveConfig = field(default_factory=ValveConfig)    # to atmosphere
     # A leak to atmosphere as one more, always open, ISO 6358 orifice; 0 = none. b = 0.5:
     # design choice for a narrow gap.
-    leak_conductance: float = field(default=0.0, metadata=_unit("dm3_per_s_bar"))
+    leak_conductance: float = field(default=0.0, metadata=unit("dm3_per_s_bar"))
     leak_critical_ratio: float = 0.5
     # Pressure ratio above which the subsonic law turns linear (see the module docstring).
     laminar_ratio: float = 0.999
 
     def __post_init__(self):
         atm = self.atmosphere_pressure
-        _check(self, [("base_volume", lambda v: v > 0, "positive"),
+        check(self, [("base_volume", lambda v: v > 0, "positive"),
                       ("polytropic_exponent", lambda v: 1 <= v <= 1.4,
                        "from 1 (isothermal) to 1.4 (adiabatic air)"),
                       ("temperature", lambda v: v > 0, "positive (kelvin)"),
@@ -104,7 +89,7 @@ class ChamberConfig:
                       ("supply_gauge_pressure", lambda v: v > -atm, "above -atmosphere"),
                       ("vacuum_gauge_pressure", lambda v: v > -atm, "above -atmosphere"),
                       ("leak_conductance", lambda v: v >= 0, "zero or positive"),
-                      _open_fraction("leak_critical_ratio"), _open_fraction("laminar_ratio")])
+                      open_fraction("leak_critical_ratio"), open_fraction("laminar_ratio")])
         b_max = max(self.leak_critical_ratio,
                     *(getattr(self, f"{v}_valve").critical_ratio for v in VALVES))
         if self.laminar_ratio <= b_max:

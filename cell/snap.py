@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from cell.surface_file import REFERENCE_DENSITY
+from dotfe.surface_file import REFERENCE_DENSITY
 
 STEPS_PER_PERIOD = 40        # explicit integration: 40 steps per natural period (error < 1e-3)
 
@@ -91,7 +91,7 @@ class SnapModel:
 
     @classmethod
     def from_responses(cls, responses, density, damping_ratio):
-        """From ``cell.surface.DotResponse`` objects (frequencies scaled to ``density``)."""
+        """From ``dotfe.surface.DotResponse`` objects (frequencies scaled to ``density``)."""
         if any(r.path_travel is None or r.natural_frequency is None for r in responses):
             raise ValueError("the response surface has no field paths or natural frequencies "
                              "(made by an older braille-sim): rebuild it")

@@ -17,7 +17,8 @@ exponentially for any point outside the winding (the integrand is analytic there
 import numpy as np
 from scipy.special import ellipe, ellipk
 
-MU0 = 4e-7 * np.pi  # H/m; the SI 2019 value differs by 5e-10 relative, negligible here
+from dotfe.units import MU0
+
 _AXIS = 1e-12       # m: points closer to the axis than this are treated as on it
 
 

@@ -124,8 +124,8 @@ def _write_phases(cfg, pressure_kPa):
 def _surface_critical_field(cfg, phases):
     """The largest B_c (T) over the phases from the shipped response surface, or None when the
     design, material or mesh is not the surface's (the reason is printed)."""
-    from controller.config import section_to_mapping
-    from cell.surface import ResponseSurface
+    from dotfe.units import section_to_mapping
+    from dotfe.surface import ResponseSurface
     d = cfg.dot
     try:
         surface = ResponseSurface.load()

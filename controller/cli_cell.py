@@ -38,7 +38,7 @@ def _phase(name, m, direction):
 def run_margins(args):
     from cell.line import Line
     from cell.margins import device_margins
-    from cell.surface import ResponseSurface
+    from dotfe.surface import ResponseSurface
     cfg = load_config(args.config)
     if args.lines < 1:
         raise ValueError("--lines must be at least 1")

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import yaml
 
-from cell.surface_file import SurfaceGrid, grid_steps
+from dotfe.surface_file import SurfaceGrid, grid_steps
 from controller.config import ConfigError, load_config
 
 GRID_KEYS = tuple(f.name for f in dataclasses.fields(SurfaceGrid))   # defaults: SurfaceGrid
@@ -128,7 +128,7 @@ def run_build(args):
 
 
 def run_info(args):
-    from cell.surface import ResponseSurface
+    from dotfe.surface import ResponseSurface
     surface = ResponseSurface.load(args.file)
     summary = surface.summary()
     if args.json:
@@ -139,8 +139,8 @@ def run_info(args):
 
 
 def run_stability(args):
-    from controller.config import section_from_mapping
-    from cell.surface_file import read_surface
+    from dotfe.units import section_from_mapping
+    from dotfe.surface_file import read_surface
     from dotfe.design import Material, MeshSpec
     from dotfe.surface_build import stderr_progress
     from dotfe.surface_stability import add_stability
@@ -155,7 +155,7 @@ def run_stability(args):
 
 
 def run_check(args):
-    from cell.surface import ResponseSurface
+    from dotfe.surface import ResponseSurface
     from dotfe.surface_build import stderr_progress
     from dotfe.surface_check import cell_centres, interpolation_errors
     surface = ResponseSurface.load(args.file)
@@ -183,8 +183,8 @@ def run_check(args):
 
 def run_design(args):
     from cell.design_space import design_report, design_space
-    from cell.surface import ResponseSurface
-    from cell.design_space import HEIGHT_RANGE_MM
+    from dotfe.surface import ResponseSurface
+    from dotfe.design import HEIGHT_RANGE_MM
     space = design_space(ResponseSurface.load(args.surface),
                          (args.min_height_mm, HEIGHT_RANGE_MM[1]))
     if args.plot:

@@ -61,7 +61,7 @@ def _text(args):
 
 
 def _display(args):
-    from cell.surface import ResponseSurface
+    from dotfe.surface import ResponseSurface
     from controller.config import load_config
     from controller.display import Display
     config = load_config(args.config)

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cell.line import Pulse
-from coils.config import _check, _unit
+from dotfe.units import check, unit
 from controller import scheduler
 from controller.plant import sensor_reading
 
@@ -29,17 +29,17 @@ from controller.plant import sensor_reading
 @dataclass(frozen=True)
 class FirmwareConfig:
     """The firmware's timing and guards; all design choices of this model."""
-    tick: float = field(default=50e-6, metadata=_unit("us"))          # a 20 kHz control loop
-    sensor_period: float = field(default=1e-3, metadata=_unit("ms"))  # a 1 kHz pressure sensor
-    sensor_resolution: float = field(default=100.0, metadata=_unit("kPa"))
-    settle_band: float = field(default=1e3, metadata=_unit("kPa"))    # as `margins` switching
+    tick: float = field(default=50e-6, metadata=unit("us"))          # a 20 kHz control loop
+    sensor_period: float = field(default=1e-3, metadata=unit("ms"))  # a 1 kHz pressure sensor
+    sensor_resolution: float = field(default=100.0, metadata=unit("kPa"))
+    settle_band: float = field(default=1e3, metadata=unit("kPa"))    # as `margins` switching
     settle_samples: int = 3
-    settle_timeout: float = field(default=0.5, metadata=_unit("s"))
+    settle_timeout: float = field(default=0.5, metadata=unit("s"))
     crosstalk_guard: float = 0.5   # an unselected dot may get this fraction of the smallest B_c
     field_guard: float = 0.0       # a selected dot gets the largest B_c times (1 + this)
 
     def __post_init__(self):
-        _check(self, [("tick", lambda v: v > 0, "positive"),
+        check(self, [("tick", lambda v: v > 0, "positive"),
                       ("sensor_period", lambda v: v >= self.tick, "at least one tick"),
                       ("sensor_resolution", lambda v: v > 0, "positive"),
                       ("settle_band", lambda v: v > self.sensor_resolution,

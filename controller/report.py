@@ -1,7 +1,7 @@
 """Human and JSON views of results, and their figures."""
 from pathlib import Path
 
-from dotfe.characterize import (HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN)
+from dotfe.design import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
 from dotfe.stability import CREASE_STRETCH
 
 

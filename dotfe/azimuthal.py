@@ -36,7 +36,7 @@ from skfem import Basis, BilinearForm, ElementTriP2, ElementVector, FacetBasis
 
 from dotfe import kinematics as kin
 from dotfe.material import stress_and_tangent
-from cell.surface_file import REFERENCE_DENSITY   # as dotfe.dynamics: frequencies at it
+from dotfe.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.mesh import INTORDER
 
 # shift-invert just below zero, (2 pi 10 Hz)^2: the dots' modes lie at kHz, so the eigenvalue

@@ -12,14 +12,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dotfe.continuation import ContinuationFailure, TraceOptions
-from dotfe.design import DotDesign, Material, MeshSpec
+from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
 from dotfe.fabrication import NoBump, fabricate
 from dotfe.loading import SurfaceInstability, critical_load, pressurize
 from dotfe.reading import blocking_force
 from dotfe.stability import min_pole_stretch
 
-from cell.spec import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN  # noqa: F401
 
 SCHEMA = "braille-sim/dot-characterization/1"
 
@@ -87,14 +86,8 @@ class Characterization:
 
     def constraints(self):
         """Which braille constraints the design meets at dP = 0 (None where not computed)."""
-        def check(value, ok):
-            return None if value is None else bool(ok(value))
-        lo, hi = HEIGHT_RANGE_MM
-        return {
-            "height": check(self.height_top_mm, lambda h: lo <= h <= hi),
-            "blocking_force": check(self.blocking_force_mN, lambda f: f >= MIN_BLOCKING_FORCE_MN),
-            "critical_field": check(self.critical_field_mT, lambda b: b <= MAX_CRITICAL_FIELD_MT),
-        }
+        return braille_constraints(self.height_top_mm, self.critical_field_mT,
+                                   self.blocking_force_mN)
 
     def to_dict(self):
         d = dataclasses.asdict(self)

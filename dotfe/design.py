@@ -8,7 +8,42 @@ bistable magnetic shells", sections 2, 3.3 and 5.2; ``../shared/reference``).
 import math
 from dataclasses import dataclass, field
 
-MU0 = 4e-7 * math.pi  # vacuum permeability, T m / A
+from dotfe.units import check, positive, unit
+
+# The braille constraints a dot must meet. Paper section 2: dot height 0.4 to 0.9 mm (Library
+# of Congress 2014) and a blocking force above 50 mN (Runyan and Blazie 2011, the World Blind
+# Union's figure for a reading finger); section 3.2: a critical field of at most 500 mT, the
+# upper end of the h-MRE's linear B-H range.
+HEIGHT_RANGE_MM = (0.4, 0.9)
+MIN_BLOCKING_FORCE_MN = 50.0
+MAX_CRITICAL_FIELD_MT = 500.0
+
+# A dot snaps either way: ON -> OFF (field down, helped by suction) or OFF -> ON (field up,
+# helped by overpressure).
+DIRECTIONS = ("on_to_off", "off_to_on")
+
+
+def on_to_off_pressure(direction, pressure):
+    """The chamber pressure at which an ON -> OFF snap mirrors a ``direction`` snap at
+    ``pressure``. The OFF state is the mirror image z -> -z of the ON state, so
+    B_c^{OFF->ON}(dP) = B_c^{ON->OFF}(-dP) (DESIGN.md, "Two stable states are mirror images";
+    exact but for the top and bottom faces' areas, 0.5 % apart in tests/test_validation.py)."""
+    if direction not in DIRECTIONS:
+        raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
+    return pressure if direction == "on_to_off" else -pressure
+
+
+def braille_constraints(height_top_mm, critical_field_mT, blocking_force_mN,
+                        height_range_mm=HEIGHT_RANGE_MM):
+    """Which braille constraints a dot meets: {"height", "blocking_force", "critical_field"}
+    each True, False, or None where the value is not known."""
+    lo, hi = height_range_mm
+
+    def meets(value, ok):
+        return None if value is None else bool(ok(value))
+    return {"height": meets(height_top_mm, lambda h: lo <= h <= hi),
+            "blocking_force": meets(blocking_force_mN, lambda f: f >= MIN_BLOCKING_FORCE_MN),
+            "critical_field": meets(critical_field_mT, lambda b: b <= MAX_CRITICAL_FIELD_MT)}
 
 # The four-quadrant in-plane remanence of the paper (its equation 1: each quadrant magnetized
 # along its diagonal, towards the centre) does work in a uniform axial field only through its
@@ -18,22 +53,15 @@ MU0 = 4e-7 * math.pi  # vacuum permeability, T m / A
 QUADRANT_TO_RADIAL = 2.0 * math.sqrt(2.0) / math.pi
 
 
-def _positive(name, value, unit=""):
-    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be a positive number, got {value!r}{unit}")
-
-
 @dataclass(frozen=True)
 class DotDesign:
     """Geometry of one dot: a plate of diameter (1 + prestretch) D, clamped and pushed in to D."""
-    thickness: float = field(default=0.175e-3, metadata={"unit": "mm"})  # see default_device.yaml
+    thickness: float = field(default=0.175e-3, metadata=unit("mm"))  # see default_device.yaml
     prestretch: float = 0.15  # lambda = Delta D / D (paper section 5.2 uses 0.15 for Fig. 4)
-    diameter: float = field(default=1.45e-3, metadata={"unit": "mm"})  # paper section 2
+    diameter: float = field(default=1.45e-3, metadata=unit("mm"))  # paper section 2
 
     def __post_init__(self):
-        _positive("thickness", self.thickness)
-        _positive("diameter", self.diameter)
-        _positive("prestretch", self.prestretch)
+        check(self, [positive("thickness"), positive("diameter"), positive("prestretch")])
         if self.thickness >= self.diameter / 2:
             raise ValueError(f"thickness {self.thickness * 1e3:g} mm is not a plate: it must be "
                              f"well below the radius {self.diameter * 5e2:g} mm")
@@ -58,13 +86,12 @@ class DotDesign:
 @dataclass(frozen=True)
 class Material:
     """Nearly incompressible neo-Hookean h-MRE (paper section 3.3 and 5.1)."""
-    youngs_modulus: float = field(default=1.76e6, metadata={"unit": "MPa"})
+    youngs_modulus: float = field(default=1.76e6, metadata=unit("MPa"))
     bulk_to_shear_ratio: float = 100.0  # "bulk modulus 100 times higher than its shear modulus"
-    remanence: float = field(default=0.1689, metadata={"unit": "T"})  # B^r = mu0 * 134.4 kA/m
+    remanence: float = field(default=0.1689, metadata=unit("T"))  # B^r = mu0 * 134.4 kA/m
 
     def __post_init__(self):
-        _positive("youngs_modulus", self.youngs_modulus)
-        _positive("remanence", self.remanence)
+        check(self, [positive("youngs_modulus"), positive("remanence")])
         if not self.bulk_to_shear_ratio > 2.0 / 3.0:
             raise ValueError("bulk_to_shear_ratio must exceed 2/3 (positive Poisson ratio)")
 
@@ -99,7 +126,7 @@ class MeshSpec:
         if not (isinstance(n, int) and 2 <= n <= 32 and n % 2 == 0):
             # even, so the mesh is its own mirror image and ON and OFF are exact mirrors
             raise ValueError(f"elements_through_thickness must be an even integer from 2 to 32, got {n!r}")
-        _positive("max_aspect_ratio", self.max_aspect_ratio)
+        check(self, [positive("max_aspect_ratio")])
         if not 0 < self.imperfection_ratio < 0.5:
             raise ValueError("imperfection_ratio must lie in (0, 0.5)")
 

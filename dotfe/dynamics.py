@@ -12,7 +12,7 @@ import numpy as np
 import scipy.sparse.linalg as spla
 
 from dotfe import kinematics as kin
-from cell.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
+from dotfe.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.assembly import CsrPattern
 
 

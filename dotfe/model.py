@@ -19,7 +19,7 @@ from skfem import BilinearForm, LinearForm
 
 from dotfe import kinematics as kin
 from dotfe.assembly import CsrPattern, element_arrays
-from dotfe.design import MU0
+from dotfe.units import MU0
 from dotfe.material import energy_density
 
 

@@ -18,9 +18,9 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from importlib import metadata
 from pathlib import Path
 
-from cell.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key,
+from dotfe.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key,
                                missing_record, read_surface, write_surface)
-from controller.config import section_to_mapping
+from dotfe.units import section_to_mapping
 from dotfe.characterize import characterize, pressure_level
 from dotfe.design import DotDesign
 from dotfe import surface_stability as stability

@@ -8,9 +8,9 @@ that falls outside the interpolated design's tables (its P_cr differs a little) 
 """
 import numpy as np
 
-from cell.surface import SurfaceRangeError
-from cell.surface_file import SurfaceGrid
-from controller.config import section_from_mapping
+from dotfe.surface import SurfaceRangeError
+from dotfe.surface_file import SurfaceGrid
+from dotfe.units import section_from_mapping
 from dotfe.design import Material, MeshSpec
 from dotfe.surface_build import Engine, design_record
 

@@ -69,7 +69,7 @@ def _job(point, material, mesh):
 def add_stability(path, material, mesh, workers=1, progress=None):
     """Add the stability keys to every done design of the surface file that lacks them;
     the file is rewritten atomically after each. Returns the number of designs checked."""
-    from cell.surface_file import design_key, read_surface, write_surface
+    from dotfe.surface_file import design_key, read_surface, write_surface
     from dotfe.surface_build import Engine
     say = progress or (lambda text: None)
     payload = read_surface(path)

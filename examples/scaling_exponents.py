@@ -17,7 +17,8 @@ import sys
 import numpy as np
 
 from dotfe.characterize import characterize
-from dotfe.design import MU0, DotDesign, Material, MeshSpec
+from dotfe.design import DotDesign, Material, MeshSpec
+from dotfe.units import MU0
 
 PAPER_THICKNESSES_MM = (0.18, 0.25, 0.29, 0.35, 0.44, 0.56, 0.66, 0.77, 0.93, 1.08)  # sec. 3.1
 PAPER_DIAMETERS_MM = (12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0)                # SI Fig. S1

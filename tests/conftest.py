@@ -15,8 +15,8 @@ def default_dot():
 def small_surface(tmp_path_factory):
     """A 2 x 2 response surface on the coarse mesh (t = 0.2, 0.3 mm; lambda = 0.15, 0.175),
     built on two processes: the reading and design-space tests run on it."""
-    from cell.surface import ResponseSurface
-    from cell.surface_file import SurfaceGrid
+    from dotfe.surface import ResponseSurface
+    from dotfe.surface_file import SurfaceGrid
     from dotfe.surface_build import build_surface
     path = tmp_path_factory.mktemp("surface") / "surface.json"
     grid = SurfaceGrid(thickness_mm=(0.2, 0.3), prestretch=(0.15, 0.175), pressure_levels=5)

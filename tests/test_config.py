@@ -5,7 +5,8 @@ import pytest
 import yaml
 
 from controller.cli import main
-from controller.config import ConfigError, DeviceConfig, load_config, section_to_mapping
+from controller.config import ConfigError, DeviceConfig, load_config
+from dotfe.units import section_to_mapping
 
 
 def _write(tmp_path, data):
@@ -56,7 +57,7 @@ def test_bad_keys_are_refused_with_a_hint(tmp_path, section, key, hint):
 def test_unknown_section_and_bad_values(tmp_path):
     with pytest.raises(ConfigError, match="did you mean 'dot'"):
         load_config(_write(tmp_path, {"dots": {}}))
-    with pytest.raises(ConfigError, match="thickness must be a positive"):
+    with pytest.raises(ConfigError, match="dot: thickness: must be positive"):
         load_config(_write(tmp_path, {"dot": {"thickness_mm": -1}}))
     with pytest.raises(ConfigError, match="not valid YAML at line"):
         load_config(_write(tmp_path, "dot: [1, 2\n  x: }"))

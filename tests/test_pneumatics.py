@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from scipy.integrate import cumulative_trapezoid
 
+from dotfe.units import from_si, to_si
 from cell.pneumatics import (ANR_DENSITY, ANR_TEMPERATURE, R_AIR, ChamberConfig, ValveConfig,
-                             conductance_from_dm3_s_bar, conductance_to_dm3_s_bar,
                              flow_function, orifice_mass_flow, simulate, steady_pressure,
                              switching_times)
 
@@ -34,16 +34,16 @@ def _deep_vacuum(**kw):
 
 def test_conductance_units():
     """1 dm^3/(s bar) = 1e-3 m^3 / (1e5 Pa s) = 1e-8 m^3/(s Pa), both ways."""
-    assert conductance_from_dm3_s_bar(1.0) == pytest.approx(1e-8, rel=1e-15)
-    assert conductance_to_dm3_s_bar(conductance_from_dm3_s_bar(0.08)) == pytest.approx(0.08,
-                                                                                        rel=1e-15)
+    dm3, bar = 1e-3, 1e5
+    assert to_si(1.0, "dm3_per_s_bar") == pytest.approx(dm3 / bar, rel=1e-15)
+    assert from_si(to_si(0.08, "dm3_per_s_bar"), "dm3_per_s_bar") == pytest.approx(0.08, rel=1e-15)
 
 
 def test_iso6358_values_by_hand():
     """The ISO 6358 formula evaluated by hand: C = 1 dm^3/(s bar), p1 = 600 kPa, T1 = T0:
     choked q = 1e-8 * 6e5 * 1.185 = 7.11e-3 kg/s; at r = 0.7, b = 0.4 the ellipse gives
     phi = sqrt(1 - 0.5^2); the 2013 exponent m = 1 gives 0.75; T1 = 4 T0 halves the flow."""
-    c = conductance_from_dm3_s_bar(1.0)
+    c = to_si(1.0, "dm3_per_s_bar")
     assert orifice_mass_flow(600e3, 100e3, c, 0.4) == pytest.approx(7.11e-3, rel=1e-12)
     assert orifice_mass_flow(600e3, 420e3, c, 0.4) == pytest.approx(7.11e-3 * math.sqrt(0.75),
                                                                     rel=1e-12)

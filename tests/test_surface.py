@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cell.surface import SurfaceRangeError
+from dotfe.surface import SurfaceRangeError
 
 
 @pytest.fixture(scope="module")

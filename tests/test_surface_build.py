@@ -7,8 +7,8 @@ import json
 
 import pytest
 
-from cell.surface import ResponseSurface
-from cell.surface_file import SurfaceFileError, SurfaceGrid, read_surface
+from dotfe.surface import ResponseSurface
+from dotfe.surface_file import SurfaceFileError, SurfaceGrid, read_surface
 from controller.cli import main
 from dotfe.design import Material, MeshSpec
 from dotfe.surface_build import build_surface

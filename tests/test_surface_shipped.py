@@ -2,7 +2,7 @@
 interpolation error at off-grid designs, measured against fresh FE runs."""
 import pytest
 
-from cell.surface import ResponseSurface, default_surface_path
+from dotfe.surface import ResponseSurface, default_surface_path
 from dotfe.surface_build import design_record
 from dotfe.surface_check import compare, surface_config
 

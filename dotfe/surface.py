@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cell.surface_file import SurfaceGrid, design_key, read_surface
+from dotfe.surface_file import SurfaceGrid, design_key, read_surface
 
 DEFAULT_SURFACE_NAME = "default_surface.json"
 DIRECTIONS = ("on_to_off", "off_to_on")
@@ -32,7 +32,7 @@ class SurfaceRangeError(ValueError):
 
 
 def default_surface_path():
-    return Path(str(resources.files("cell") / "data" / DEFAULT_SURFACE_NAME))
+    return Path(str(resources.files("dotfe") / "data" / DEFAULT_SURFACE_NAME))
 
 
 def _bracket(axis, value, name):
