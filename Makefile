@@ -13,8 +13,10 @@ $(VENV)/.installed: pyproject.toml
 	$(PY) -m pip install -q -e '.[dev]'
 	touch $@
 
-# System libraries: ngspice for the drive circuits (coils). Installed with apt where we are
-# root; otherwise we say what to install and carry on (the tests that need it skip, saying why).
+# System libraries: ngspice for the drive circuits (coils), liblouis for grade 2 and other
+# tables. Installed with apt where we are root; otherwise we say what to install and carry on
+# (the tests that need one skip, saying why; -rs lists the skips). Under CI=true a library
+# that cannot be installed is an error, here and in the tests (tests/conftest.py).
 sysdeps:
 	@bash tools/sysdeps.sh
 
@@ -23,11 +25,11 @@ run: $(VENV)/.installed sysdeps
 
 # the whole suite, slow validation included (a few minutes on 2 cores): what CI runs
 test: $(VENV)/.installed sysdeps
-	$(PY) -m pytest -q -m "slow or not slow"
+	$(PY) -m pytest -q -rs -m "slow or not slow"
 
 # the fast tests only, for the edit-test loop
 test-fast: $(VENV)/.installed sysdeps
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -rs
 
 bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_dot.py

@@ -3,7 +3,7 @@ field-model costs. Prints one line per figure; run from the repository root."""
 import tempfile
 import time
 
-from coils.config import CoilSystemConfig
+from coils.config import DOTS_PER_CELL, CoilSystemConfig
 from coils.drive import PulseLibrary, circuit_spec
 from coils.model import coil_model
 from coils.power import power_budget, worst_case_slots
@@ -19,7 +19,7 @@ def timed(fn, *args, **kwargs):
 def main():
     config = CoilSystemConfig()
     model, t_model = timed(coil_model, config)
-    print(f"coil model (R, L, crosstalk of {6 * config.layout.cells_per_line} dots): "
+    print(f"coil model (R, L, crosstalk of {DOTS_PER_CELL * config.layout.cells_per_line} dots): "
           f"{t_model * 1e3:.0f} ms")
     if spice.ngspice_missing_reason():
         print(spice.ngspice_missing_reason())
@@ -37,7 +37,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         _, t_cold = timed(power_budget, config, library=PulseLibrary(tmp), model=model)
         _, t_warm = timed(power_budget, config, library=PulseLibrary(tmp), model=model)
-    n = 6 * config.layout.cells_per_line
+    n = DOTS_PER_CELL * config.layout.cells_per_line
     slots = worst_case_slots(n, config.limits.max_simultaneous_coils)
     print(f"power budget, cold pulse library: {t_cold * 1e3:.0f} ms; warm: {t_warm * 1e3:.0f} ms")
     at_once = config.limits.max_simultaneous_coils

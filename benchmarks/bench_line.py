@@ -16,8 +16,9 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from cell.line import Line, Pulse  # noqa: E402
+from cell.line import Line  # noqa: E402
 from cell.pneumatics import switching_times  # noqa: E402
+from cell.pulses import Pulse  # noqa: E402
 from controller.config import load_config  # noqa: E402
 
 

@@ -17,7 +17,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from dotfe.surface_file import SurfaceGrid  # noqa: E402
-from controller.cli_surface import value_list  # noqa: E402
+from controller.cli.surface import value_list  # noqa: E402
 from controller.config import load_config  # noqa: E402
 from dotfe.surface_build import build_surface  # noqa: E402
 

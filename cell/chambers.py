@@ -1,12 +1,14 @@
 """The chambers under a line's dots: their layout, their valve commands and the volume the dots
-sweep when they snap (the bookkeeping of ``cell.line``; the physics is ``cell.pneumatics``).
+sweep when they snap (the bookkeeping of ``cell.line``; the physics is ``cell.pneumatics`` and
+``cell.valves``).
 
-- Layout "line" (the default): one chamber under the whole line. Layout "cell": each cell (dots
-  6c .. 6c + 5) has its own chamber of base_volume / cells, the same total volume as the line's
-  chamber (design choice), with the same valves, sources and leak, every conductance scaled by
-  1 / cells. Flow scales with C and dp/dt with q / V, so under the same commands a cell's
-  chamber follows the line chamber's pressure history and switches in the same time. The cells'
-  chambers exchange no air (sealed partitions).
+- Layout "line" (the default): one chamber under the whole line. Layout "cell": each cell c
+  (dots 6c .. 6c + 5, ``coils.config.DOTS_PER_CELL``) has its own chamber of base_volume /
+  cells, the same total volume as the line's chamber (design choice), with the same valves,
+  sources and leak, every conductance scaled by 1 / cells. Flow scales with C and dp/dt with
+  q / V, so under the same commands a cell's chamber follows the line chamber's pressure
+  history and switches in the same time. The cells' chambers exchange no air (sealed
+  partitions).
 - Commands: (t, valve, open) acts on every chamber, (t, valve, open, cell) on that cell's
   chamber only (layout "cell").
 - Swept volume: ``DotArray.swept_volume`` is the FE's volume between the shell's bottom face and
@@ -27,9 +29,9 @@ from dataclasses import replace
 import numpy as np
 
 from cell import pneumatics
+from coils.config import DOTS_PER_CELL
 
 LAYOUTS = ("line", "cell")
-DOTS_PER_CELL = 6
 OUTPUT_STEP = 1e-4          # s, the chamber's output grid: the pressure snaps are found on it
 
 

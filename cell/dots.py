@@ -2,9 +2,9 @@
 thresholds read from the response surface (never from the FE solver).
 
 Thresholds are held as arrays over the dots so a line is evaluated at once: at a chamber
-pressure dP, every dot's B_c in each direction, its blocking force and whether the pressure
-alone snaps it. The dP dependence is each dot's surface table at fractions of its own P_cr
-(``dotfe.surface``), interpolated linearly.
+pressure dP, every dot's B_c in each direction and its blocking force; ``pressure_snaps`` is
+the rule of when the pressure alone snaps a dot. The dP dependence is each dot's surface table
+at fractions of its own P_cr (``dotfe.surface``), interpolated linearly.
 """
 from dataclasses import dataclass, field
 
@@ -46,6 +46,17 @@ class DynamicsConfig:
             raise ValueError(f"dynamics.density: must be positive, got {self.density!r}")
         if not 0 <= self.damping_ratio < 1:
             raise ValueError(f"dynamics.damping_ratio: must be in [0, 1), got {self.damping_ratio!r}")
+
+
+def pressure_snaps(ratio, on):
+    """The pressure-snap rule: whether the chamber pressure alone snaps a dot, at ``ratio`` =
+    dP / P_cr (its own P_cr): an ON dot when ratio <= -1 (suction pulls the bump through), an
+    OFF dot when ratio >= 1 (overpressure pushes the dimple up). Element-wise over ``ratio`` and
+    ``on`` (bool, or one bool for every ratio)."""
+    ratio = np.asarray(ratio)
+    if np.ndim(on) == 0:
+        return ratio <= -1.0 if on else ratio >= 1.0
+    return np.where(on, ratio <= -1.0, ratio >= 1.0)
 
 
 def _table_at(fractions, table, s):
@@ -125,11 +136,6 @@ class DotArray:
             out[beyond] = np.nan                  # no data: the dot is pushed into its well
             return out
         return _table_at(xs, table, s)
-
-    def pressure_snaps(self, pressure, state_on):
-        """Which dots the pressure alone snaps: ON dots at dP <= -P_cr, OFF dots at dP >= P_cr."""
-        s = pressure / self.critical_pressure
-        return np.where(state_on, s <= -1.0, s >= 1.0)
 
     def blocking_force(self, pressure):
         """F (N) of every ON dot at read pressure dP (Pa) in [0, 0.9 P_cr]."""

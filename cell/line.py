@@ -5,20 +5,17 @@ coils under every dot, over time.
     run = line.simulate(pulses, valves, t_end, initial_on)      # time-stamped commands
     run.final_on, run.pressure, run.snaps, run.dot_pressure(t)
 
-Fields: the effective field at dot i is sum_j K[i, j] I_j(t) with K the crosstalk matrix of
-``coils`` (T/A, up positive: up sets a dot OFF -> ON). Currents: an H-bridge puts the rail
-across the coil for the pulse width (I rises as V/R (1 - exp(-t/tau)), tau = L/R, R the coil's
-plus two switches'), then the body diodes return it to the rail (L dI/dt = -(V + 2 V_d) - R I
-until I = 0), as in ``coils.drive``'s circuit without its rail droop. Chambers: ``pneumatics``,
-one under the line or one per cell (``CellConfig.chamber_layout``, ``cell.chambers``); a dot
-feels its own chamber. Dots: a dot is followed by ``snap.SnapModel`` while a pulse can move it
-(from the start of a pulse whose field reaches ACTIVE_FRACTION of its B_c to SETTLE_PERIODS
-natural periods after the current has decayed), quasi-statically otherwise (the chamber moves
-over tens of ms, the dots ring at kHz): an ON dot snaps when dP <= -P_cr, an OFF dot when
-dP >= P_cr, looked for on the chamber's output times (0.1 ms, and every command and ramp end).
-While a dot is followed, the pressure's drive on it is evaluated at those times and linear in
-between (the shipped chamber's time constant is 63 ms: the error is under 1 Pa; ramp ends are
-output times).
+Fields and currents: ``cell.pulses`` (the field of the coils' pulses at every dot) and
+``coils.model.Drive`` (the H-bridge's current, without the rail droop). Chambers:
+``pneumatics``, one under the line or one per cell (``CellConfig.chamber_layout``,
+``cell.chambers``); a dot feels its own chamber. Dots: a dot is followed by
+``snap.run_from_rest`` while a pulse can move it (from the start of a pulse whose field reaches
+ACTIVE_FRACTION of its B_c to ``snap.SETTLE_PERIODS`` natural periods after the current has
+decayed), quasi-statically otherwise (the chamber moves over tens of ms, the dots ring at kHz):
+``dots.pressure_snaps`` (an ON dot snaps when dP <= -P_cr, an OFF dot when dP >= P_cr), looked
+for on the chamber's output times (0.1 ms, and every command and ramp end). While a dot is
+followed, the pressure's drive on it is evaluated at those times and linear in between (the
+shipped chamber's time constant is 63 ms: the error is under 1 Pa; ramp ends are output times).
 
 Swept volume: a snap ON -> OFF shrinks the dot's chamber by the dot's swept volume, OFF -> ON
 enlarges it, over half the dot's natural period (``cell.chambers`` for the sign and the
@@ -43,59 +40,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cell import chambers
-from cell.dots import DotArray
+from cell.dots import DotArray, pressure_snaps
+from cell.pulses import coil_currents, dot_fields, pulse_field
+from cell.snap import FLAT, run_from_rest
+from coils.config import DOTS_PER_CELL
+from coils.model import Drive, coil_model
 
-SETTLE_PERIODS = 12        # after a pulse, dots are followed this many natural periods
 ACTIVE_FRACTION = 0.05     # dots feeling more than this fraction of their B_c are followed
 MAX_PASSES = 3             # runs of the dots in the swept-volume fixed point
 RECORD_EVERY = 10          # a followed dot's snap instant to 10 steps (1/4 of its period)
-
-
-@dataclass(frozen=True)
-class Pulse:
-    """A write pulse: coil index, start (s), width (s), polarity +1 (up: set) or -1 (erase)."""
-    coil: int
-    start: float
-    width: float
-    polarity: int
-
-
-@dataclass(frozen=True)
-class Drive:
-    """The electrical drive of every coil: rail voltage, resistance, inductance, diode drop."""
-    voltage: float
-    resistance: float
-    inductance: float
-    diode_drop: float
-
-    @property
-    def tau(self):
-        return self.inductance / self.resistance
-
-    def current(self, t, width):
-        """I(t) (A) of a pulse starting at t = 0, polarity +1."""
-        t = np.asarray(t, float)
-        i_inf = self.voltage / self.resistance
-        rise = i_inf * (1.0 - np.exp(-np.clip(t, 0, width) / self.tau))
-        i_end = i_inf * (1.0 - np.exp(-width / self.tau))
-        back = (self.voltage + 2 * self.diode_drop) / self.resistance
-        after = np.maximum(-back + (i_end + back) * np.exp(-np.clip(t - width, 0, None) / self.tau),
-                           0.0)
-        return np.where(t < 0, 0.0, np.where(t <= width, rise, after))
-
-    def energy(self, width, points=4000):
-        """(energy drawn from the rail, energy burnt in coil and switches) of one pulse (J):
-        the rail gives V I during the pulse and takes V I back through the diodes after it."""
-        t = np.linspace(0.0, width + self.decay_time(width), points)
-        i = self.current(t, width)
-        sign = np.where(t <= width, 1.0, -1.0)
-        return (float(self.voltage * np.trapezoid(sign * i, t)),
-                float(self.resistance * np.trapezoid(i * i, t)))
-
-    def decay_time(self, width):
-        i_end = self.voltage / self.resistance * (1.0 - np.exp(-width / self.tau))
-        back = (self.voltage + 2 * self.diode_drop) / self.resistance
-        return self.tau * np.log((i_end + back) / back)
 
 
 @dataclass
@@ -148,15 +101,11 @@ class LineRun:
 
     def coil_currents(self, t):
         """Current (A) of every coil at times t (s): (len(t), n_coils)."""
-        t = np.atleast_1d(np.asarray(t, float))
-        out = np.zeros((len(t), len(self.initial_on)))
-        for p in self.pulses:
-            out[:, p.coil] += p.polarity * self.drive.current(t - p.start, p.width)
-        return out
+        return coil_currents(self.drive, self.pulses, len(self.initial_on), t)
 
     def dot_fields(self, t):
         """Effective field (T, up positive) at every dot at times t (s)."""
-        return self.coil_currents(t) @ self.crosstalk.T
+        return dot_fields(self.drive, self.pulses, self.crosstalk, t)
 
 
 class Line:
@@ -175,15 +124,12 @@ class Line:
         """The line of a ``DeviceConfig``: scattered dots from the (shipped) surface, the
         coils' crosstalk and drive, the chambers."""
         from dotfe.surface import ResponseSurface
-        from coils.model import coil_model
         surface = surface or ResponseSurface.load()
         coils = coil_model(config.coils)
-        n = 6 * config.coils.layout.cells_per_line
+        n = DOTS_PER_CELL * config.coils.layout.cells_per_line
         dots = DotArray.scattered(surface, config.dot, n, config.cell.scatter,
                                   config.cell.dynamics)
-        bridge = config.coils.bridge
-        drive = Drive(config.coils.supply.voltage, coils.resistance + 2 * bridge.on_resistance,
-                      coils.inductance, bridge.diode_forward_voltage)
+        drive = Drive.of(config.coils, coils)
         line = cls(dots, coils.crosstalk, drive, config.cell.chamber, config.cell.chamber_layout)
         line.surface = surface
         return line
@@ -229,13 +175,13 @@ class Line:
 
     @property
     def settle_time(self):
-        """How long the dots are followed after a pulse: SETTLE_PERIODS of the slowest one."""
-        return SETTLE_PERIODS * 2 * np.pi / self.dots.snap.omega.min()
+        """How long the dots are followed after a pulse: ``SnapModel.settle_time``."""
+        return self.dots.snap.settle_time()
 
     def _followed(self, pulses):
         """Per dot, the intervals (t0, t1, pulses) in which pulses can move it, overlapping
         ones merged: a pulse whose field bound reaches ACTIVE_FRACTION of the dot's B_c, from
-        its start to SETTLE_PERIODS natural periods after its current has decayed."""
+        its start to ``settle_time`` after its current has decayed."""
         settle = self.settle_time
         reach = np.abs(self.crosstalk) * (self.drive.voltage / self.drive.resistance) \
             > ACTIVE_FRACTION * self.dots.critical_field_at_rest[:, None]
@@ -289,21 +235,18 @@ class Line:
         return out
 
     def _follow(self, d, t0, t1, group, times, beta_samples, on, snaps):
-        """Dot d through the pulses ``group`` over [t0, t1] (``snap.SnapModel``); its state."""
+        """Dot d through the pulses ``group`` over [t0, t1] (``snap.run_from_rest``); its
+        state."""
         dt = self.dots.snap.time_step()
         t = t0 + np.arange(int(np.ceil((t1 - t0) / dt)) + 1) * dt
-        field = sum(p.polarity * self.drive.current(t - p.start, p.width)
-                    * self.crosstalk[d, p.coil] for p in group)       # T, up positive
+        field = pulse_field(self.drive, group, self.crosstalk[d], t)      # T, up positive
         beta_p = np.interp(t, times, beta_samples)
-        sub = self.dots.snap.subset([d])
-        side = 0 if on else 2
-        x0 = sub.equilibrium(beta_p[:1], np.array([side]))[0]
-        x0 = side if np.isnan(x0) else x0            # (a pressure snap is found outside)
-        beta = -field / self.dots.critical_field_at_rest[d] + beta_p
-        hist, x, _ = sub.integrate([x0], [0.0], beta[:, None], dt, record_every=RECORD_EVERY)
-        now_on = bool(x[0] < 1.0)
+        beta_field = -field / self.dots.critical_field_at_rest[d]
+        hist, _, now_on = run_from_rest(self.dots.snap.subset([d]), beta_field[:, None],
+                                        beta_p[:, None], [on], dt, record_every=RECORD_EVERY)
+        now_on = bool(now_on[0])
         if now_on != on:
-            crossed = np.nonzero((hist[:, 0] < 1.0) == now_on)[0]
+            crossed = np.nonzero((hist[:, 0] < FLAT) == now_on)[0]
             when = t[min(len(t) - 1, RECORD_EVERY * int(crossed[0]))] if len(crossed) else t1
             snaps.append((float(when), d, "off_to_on" if now_on else "on_to_off", "field"))
         return now_on
@@ -315,12 +258,13 @@ class Line:
 
 
 def _pressure_snaps(d, t, s, on, a, b, snaps):
-    """Quasi-static snaps of dot d on the output times t in [a, b), s = dP / P_cr there (the
-    first time beyond the threshold, not interpolated: the snap's ramp starts there, so the next
-    run of the fixed point sees the same pressure up to it); its state after them."""
+    """Quasi-static snaps of dot d (``dots.pressure_snaps``) on the output times t in [a, b),
+    s = dP / P_cr there (the first time beyond the threshold, not interpolated: the snap's ramp
+    starts there, so the next run of the fixed point sees the same pressure up to it); its
+    state after them."""
     k, end = np.searchsorted(t, a), np.searchsorted(t, b)
     while k < end:
-        beyond = s[k:end] <= -1.0 if on else s[k:end] >= 1.0
+        beyond = pressure_snaps(s[k:end], on)
         i = int(np.argmax(beyond))
         if not beyond[i]:
             break

@@ -24,7 +24,9 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from cell.dots import DotArray
-from cell.line import SETTLE_PERIODS
+from cell.pneumatics import switching_times
+from cell.pulses import Pulse, pulse_field
+from cell.snap import rest_position, run_from_rest
 
 PRESSURE_POINTS = 37
 AMPLITUDE_POINTS = 21
@@ -204,20 +206,19 @@ def min_pulse_width(dots, drive, own_field_per_ampere, pressure, direction="on_t
     which an underdamped dot that rebounds can break (``cell.slot_model``)."""
     snap = dots.snap.subset([0])
     b0 = dots.critical_field_at_rest[0]
-    sign = 1.0 if direction == "on_to_off" else -1.0    # toward OFF is field down
-    beta_p = dots.pressure_drive(pressure)[0]
-    start = np.array([0.0 if direction == "on_to_off" else 2.0])
-    x0 = snap.equilibrium(np.array([beta_p]), start.astype(int))
-    if np.isnan(x0[0]):
+    on = direction == "on_to_off"
+    beta_p = dots.pressure_drive(pressure)[:1]
+    if np.isnan(rest_position(snap, beta_p, [on])[0]):
         return 0.0                                         # the pressure alone snaps it
     dt = snap.time_step()
-    settle = SETTLE_PERIODS * 2 * np.pi / snap.omega[0]
+    settle = snap.settle_time()
 
     def writes(width):
         t = np.arange(int((width + drive.decay_time(width) + settle) / dt)) * dt
-        beta = sign * own_field_per_ampere * drive.current(t, width) / b0 + beta_p
-        _, x, _ = snap.integrate(x0.copy(), [0.0], beta[:, None], dt)
-        return (x[0] > 1.0) if direction == "on_to_off" else (x[0] < 1.0)
+        pulse = Pulse(0, 0.0, width, -1 if on else 1)      # toward OFF is field down
+        field = pulse_field(drive, [pulse], [own_field_per_ampere], t)
+        _, _, now_on = run_from_rest(snap, (-field / b0)[:, None], beta_p, [on], dt)
+        return now_on[0] != on
 
     if not writes(hi):
         return None
@@ -246,7 +247,6 @@ def device_margins(line, config, monte_carlo_lines=20):
     window = read_window(line.dots, config.cell.reading.finger_force)
     best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils)
     width = min_pulse_width(line.dots, line.drive, abs(k[0, 0]), chamber.vacuum_gauge_pressure)
-    from cell.pneumatics import switching_times
     switching = switching_times(chamber)
     return Margins(erase, set_, 1.0, full, y,
                    None if window is None else tuple(round(p / 1e3, 2) for p in window),

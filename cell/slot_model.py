@@ -7,9 +7,9 @@ constant over the slot (it moves over tens of ms, a slot lasts under 1 ms) and t
 when the slot begins, ``cell.snap`` then decides the dot's fate from a_d alone: it snaps when
 a_d passes a threshold, its *dynamic* critical field for this pulse shape and pressure. That
 threshold is found once per line and phase pressure, by bisection on the amplitude with the
-same 1-DOF model ``Line.simulate`` integrates; afterwards a slot costs one matrix-vector
-product. ``tests/test_slot_model.py`` checks its windows against ``Line.simulate``, and
-``tests/test_firmware.py`` whole refreshes.
+same 1-DOF drive-and-integrate ``Line.simulate`` runs (``cell.snap.run_from_rest``);
+afterwards a slot costs one matrix-vector product. ``tests/test_slot_model.py`` checks its
+windows against ``Line.simulate``, and ``tests/test_firmware.py`` whole refreshes.
 
 Snapping need not be monotone in the amplitude: an underdamped dot driven far past its
 barrier by a strong pulse can rebound over it when the pulse ends and fall back. So each dot
@@ -25,6 +25,8 @@ What it adds to the time-stepped line's assumptions: a dot is at rest when its s
 from dataclasses import dataclass
 
 import numpy as np
+
+from cell.snap import run_from_rest
 
 
 BISECTIONS = 14            # a bracket of 12 % refined to 1e-5 of B_c
@@ -100,14 +102,12 @@ class SlotModel:
         dots = self.line.dots
         b0 = dots.critical_field_at_rest
         beta_p = dots.pressure_drive(pressure)
-        toward_off = 1.0 if direction == "on_to_off" else -1.0
-        beta = beta_p + toward_off * np.outer(self.shape, amplitude / b0)
-        side = np.full(len(dots), 0 if direction == "on_to_off" else 2)
-        x0 = dots.snap.equilibrium(beta_p, side)
-        x0 = np.where(np.isnan(x0), side, x0)
-        _, x, _ = dots.snap.integrate(x0, np.zeros(len(dots)), beta, self.dt,
-                                      record_every=len(self.times))
-        return x > 1.0 if direction == "on_to_off" else x < 1.0
+        on = direction == "on_to_off"
+        toward_off = 1.0 if on else -1.0
+        beta_field = toward_off * np.outer(self.shape, amplitude / b0)
+        _, _, now_on = run_from_rest(dots.snap, beta_field, beta_p, np.full(len(dots), on),
+                                     self.dt, record_every=len(self.times))
+        return now_on != on
 
     def _window(self, pressure, direction):
         """(lower, upper) of each dot's snap window (T): scan, then bisect both edges."""

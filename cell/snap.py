@@ -25,6 +25,8 @@ import numpy as np
 from dotfe.surface_file import REFERENCE_DENSITY
 
 STEPS_PER_PERIOD = 40        # explicit integration: 40 steps per natural period (error < 1e-3)
+SETTLE_PERIODS = 12          # after a pulse, dots are followed this many natural periods
+FLAT = 1.0                   # x of the flat state: x < FLAT is ON (the bump's well), above OFF
 
 
 def complete_path(x_path, b_path, points=24):
@@ -116,6 +118,11 @@ class SnapModel:
     def time_step(self):
         return float(2 * np.pi / self.omega.max() / STEPS_PER_PERIOD)
 
+    def settle_time(self):
+        """How long the dots are followed after a pulse's current has decayed (s):
+        SETTLE_PERIODS natural periods of the slowest one."""
+        return SETTLE_PERIODS * 2 * np.pi / self.omega.min()
+
     def integrate(self, x0, v0, beta, dt, record_every=1):
         """Advance every dot through the drive beta (n_steps, n_dots) with step dt (s).
 
@@ -141,3 +148,30 @@ class SnapModel:
                                                                    xh[: fold + 1])
                 out[d] = x_on if side[d] == 0 else 2.0 - x_on
         return out
+
+
+def rest_position(model, beta_p, on):
+    """The static x of each dot of ``model`` at rest in its well (``on``: the ON well, else the
+    OFF well) under the pressure's drive ``beta_p`` (n_dots,), or NaN where that drive alone
+    has snapped it out of the well."""
+    return model.equilibrium(np.asarray(beta_p, float), np.where(on, 0, 2))
+
+
+def run_from_rest(model, beta_field, beta_p, on, dt, record_every=1):
+    """The one-DOF drive-and-integrate of dots under a pulse (the line, the slot model and the
+    margins all run a pulse through this): each dot of ``model`` starts at rest in its well
+    (``on``, (n_dots,) bool) and moves under beta = beta_field + beta_p on a grid of step dt.
+
+    ``beta_field`` (n_steps, n_dots): the coils' drive toward OFF in units of B_c(0) (the
+    up-positive field over B_c(0), negated); ``beta_p``: the pressure's drive, (n_dots,) held
+    over the run or (n_steps, n_dots). The start is ``rest_position`` at the first step's
+    pressure, the well's bottom (x = 0 or 2) where that pressure alone has snapped the dot
+    (pressure snaps are the caller's to find). Returns (x every ``record_every`` steps, final
+    x, ON after the run: final x < FLAT)."""
+    beta_p = np.asarray(beta_p, float)
+    side = np.where(on, 0.0, 2.0)
+    x0 = rest_position(model, beta_p if beta_p.ndim == 1 else beta_p[0], on)
+    x0 = np.where(np.isnan(x0), side, x0)
+    hist, x, _ = model.integrate(x0, np.zeros(len(x0)), beta_field + beta_p, dt,
+                                 record_every=record_every)
+    return hist, x, x < FLAT

@@ -7,5 +7,6 @@
 - ``coils.model``: all of that for one configuration (``coil_model``).
 - ``coils.spice`` (the only PySpice user) and ``coils.drive``: H-bridge transients in
   ngspice, cached in a pulse library, with their energy balance.
-- ``coils.power`` and ``coils.cli``: the power budget and the ``power`` subcommand.
+- ``coils.power`` and ``coils.power_table``: the power budget and its text form (the
+  ``power`` subcommand is ``controller.cli.power``).
 """

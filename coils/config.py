@@ -114,10 +114,14 @@ class PulseConfig:
                       positive("chopper_band"), non_negative("slot_gap")])
 
 
+DOTS_PER_CELL = 6    # a braille cell: 3 rows x 2 columns (LineLayoutConfig)
+
+
 @dataclass(frozen=True)
 class LineLayoutConfig:
     """Where the dots of one line sit. Cells of 3 rows x 2 columns (braille dots 1-3 in the
-    left column from the top, 4-6 in the right)."""
+    left column from the top, 4-6 in the right): DOTS_PER_CELL dots, a line's dots in cell
+    order."""
     # In-cell dot pitch 2.5 mm: the top of the 2.3-2.5 mm range (DESIGN.md); NLS Specification
     # 800 (Library of Congress, 2014) gives 2.34 mm, cell spacing 6.2 mm, line spacing 10 mm.
     dot_pitch: float = field(default=2.5e-3, metadata=unit("mm"))

@@ -28,6 +28,7 @@ snap (the weighted disc average keeps exactly the axisymmetric part).
 import numpy as np
 from scipy.special import j1, jn_zeros
 
+from coils.config import DOTS_PER_CELL
 from coils.field import gauss_nodes
 
 J11 = float(jn_zeros(1, 1)[0])  # 3.8317, first zero of J1
@@ -93,7 +94,7 @@ def neighbour_summary(matrix, layout):
     """Own-dot field and the field at the nearest neighbours, per ampere, for dot 1 of the
     middle cell (the one with the most neighbours): a plain dict with SI values."""
     cell = layout.cells_per_line // 2
-    i = 6 * cell          # dot 1 of that cell
+    i = DOTS_PER_CELL * cell          # dot 1 of that cell
     xy = line_dot_positions(layout)
     d = np.hypot(*(xy - xy[i]).T)
     order = np.argsort(d)

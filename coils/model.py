@@ -1,6 +1,7 @@
 """The coil as the rest of the simulator sees it: R, L, turns and field per ampere at its own
 dot and at every other dot of a line, from the configuration (air core, or the FE model of a
-soft-magnetic core when ``core.enabled``)."""
+soft-magnetic core when ``core.enabled``); its drive as the line simulator and the firmware
+take it (``Drive``: closed-form currents, no rail droop) and the period of a write slot."""
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,6 +31,65 @@ class CoilModel:
     @property
     def time_constant(self):
         return self.inductance / self.resistance
+
+
+@dataclass(frozen=True)
+class Drive:
+    """The electrical drive of every coil: rail voltage, resistance (the coil's plus two
+    switches'), inductance, diode drop. An H-bridge puts the rail across the coil for the pulse
+    width (I rises as V/R (1 - exp(-t/tau)), tau = L/R), then the body diodes return it to the
+    rail (L dI/dt = -(V + 2 V_d) - R I until I = 0): ``coils.drive``'s circuit without its rail
+    droop."""
+    voltage: float
+    resistance: float
+    inductance: float
+    diode_drop: float
+
+    @classmethod
+    def of(cls, config, model):
+        """The drive of a ``CoilSystemConfig``'s coils (``model``: their ``CoilModel``)."""
+        bridge = config.bridge
+        return cls(config.supply.voltage, model.resistance + 2 * bridge.on_resistance,
+                   model.inductance, bridge.diode_forward_voltage)
+
+    @property
+    def tau(self):
+        return self.inductance / self.resistance
+
+    def current(self, t, width):
+        """I(t) (A) of a pulse starting at t = 0, polarity +1."""
+        t = np.asarray(t, float)
+        i_inf = self.voltage / self.resistance
+        rise = i_inf * (1.0 - np.exp(-np.clip(t, 0, width) / self.tau))
+        i_end = i_inf * (1.0 - np.exp(-width / self.tau))
+        back = (self.voltage + 2 * self.diode_drop) / self.resistance
+        after = np.maximum(-back + (i_end + back) * np.exp(-np.clip(t - width, 0, None) / self.tau),
+                           0.0)
+        return np.where(t < 0, 0.0, np.where(t <= width, rise, after))
+
+    def energy(self, width, points=4000):
+        """(energy drawn from the rail, energy burnt in coil and switches) of one pulse (J):
+        the rail gives V I during the pulse and takes V I back through the diodes after it."""
+        t = np.linspace(0.0, width + self.decay_time(width), points)
+        i = self.current(t, width)
+        sign = np.where(t <= width, 1.0, -1.0)
+        return (float(self.voltage * np.trapezoid(sign * i, t)),
+                float(self.resistance * np.trapezoid(i * i, t)))
+
+    def decay_time(self, width):
+        """Time (s) the current takes to fall to 0 after a pulse of ``width`` (s) ends."""
+        i_end = self.voltage / self.resistance * (1.0 - np.exp(-width / self.tau))
+        back = (self.voltage + 2 * self.diode_drop) / self.resistance
+        return self.tau * np.log((i_end + back) / back)
+
+
+def slot_period(width, slot_gap, drive=None):
+    """Time (s) from the start of one write slot to the next: the pulse ``width``, then, given
+    a ``drive``, the time its current takes to decay to 0 (the firmware waits it out), then the
+    ``slot_gap``. Without a drive the gap alone stands for the decay (the power budget's
+    nominal refresh time)."""
+    decay = 0.0 if drive is None else drive.decay_time(width)
+    return width + decay + slot_gap
 
 
 def coil_field_model(config):

@@ -5,8 +5,9 @@ import math
 
 import numpy as np
 
+from coils.config import DOTS_PER_CELL
 from coils.drive import PulseLibrary, simulate
-from coils.model import coil_model
+from coils.model import coil_model, slot_period
 
 
 def worst_case_slots(n_dots, at_once):
@@ -70,7 +71,8 @@ def pulse_figures(config, model, run, group_run, critical_field):
 
 def line_figures(config, runs):
     """Worst-case line refresh (every dot flips), in groups of up to max_simultaneous."""
-    n_dots, at_once = 6 * config.layout.cells_per_line, config.limits.max_simultaneous_coils
+    n_dots = DOTS_PER_CELL * config.layout.cells_per_line
+    at_once = config.limits.max_simultaneous_coils
     slots = worst_case_slots(n_dots, at_once)
     full, rest = divmod(n_dots, at_once)
     energy = full * drawn_energy(*runs[at_once]) + (drawn_energy(*runs[rest]) if rest else 0.0)
@@ -78,7 +80,8 @@ def line_figures(config, runs):
     single = runs[1][2]
     sag = 1 - _held_current(spec, waveforms) / _held_current(*runs[1][:2])
     return {"dots": n_dots, "coils_at_once": at_once, "slots": slots,
-            "refresh_time_ms": slots * (config.pulse.width + config.pulse.slot_gap) * 1e3,
+            "refresh_time_ms": slots * slot_period(config.pulse.width, config.pulse.slot_gap)
+            * 1e3,
             "energy_mJ": energy * 1e3,
             "peak_supply_current_A": float(np.max(-waveforms["i_vsupply"])),
             "peak_rail_current_A": float(sum(shared.peak_current)),

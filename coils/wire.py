@@ -33,8 +33,3 @@ def copper_resistivity(temperature_rise=0.0):
     """Resistivity (ohm m) of annealed copper ``temperature_rise`` kelvin above 20 degC."""
     return COPPER_RESISTIVITY_20C * (1.0 + COPPER_TEMPERATURE_COEFFICIENT * temperature_rise)
 
-
-def gauge_table(gauges=range(30, 47)):
-    """Rows (awg, diameter m, area m^2, resistance per metre ohm/m) for a range of gauges."""
-    return [(n, awg_diameter(n), awg_area(n), COPPER_RESISTIVITY_20C / awg_area(n))
-            for n in gauges]

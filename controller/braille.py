@@ -7,9 +7,11 @@ dots per cell: patterns with dot 7 or 8 (U+2840-U+28FF) are refused, never folde
 """
 from typing import Iterable
 
+from coils.config import DOTS_PER_CELL
+
 Cell = int                      # bit k-1 = dot k; 0 is the blank cell (a space)
 BLANK: Cell = 0
-ALL_SIX_DOTS: Cell = 0x3F
+ALL_SIX_DOTS: Cell = (1 << DOTS_PER_CELL) - 1      # 0x3F
 UNICODE_BRAILLE_BASE = 0x2800
 UNICODE_BRAILLE_LAST = 0x28FF
 
@@ -30,7 +32,7 @@ def cell(*dot_numbers: int) -> Cell:
     """The cell with the given dots raised: cell(1, 2, 5) is the letter h."""
     pattern = 0
     for dot in dot_numbers:
-        if not 1 <= dot <= 6:
+        if not 1 <= dot <= DOTS_PER_CELL:
             raise ValueError(f"a 6-dot cell has dots 1 to 6, not {dot}")
         pattern |= 1 << (dot - 1)
     return pattern
@@ -39,7 +41,7 @@ def cell(*dot_numbers: int) -> Cell:
 def dots(pattern: Cell) -> tuple:
     """The raised dots of a cell, in increasing order: dots(0b10011) == (1, 2, 5)."""
     _check_cell(pattern)
-    return tuple(k + 1 for k in range(6) if pattern >> k & 1)
+    return tuple(k + 1 for k in range(DOTS_PER_CELL) if pattern >> k & 1)
 
 
 def _check_cell(pattern: Cell) -> None:

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from coils.config import DOTS_PER_CELL
 from controller import scheduler
 from controller.firmware import Firmware
 from controller.plant import ChamberPlant
@@ -25,17 +26,17 @@ def cells_to_dots(cells, n_cells):
     if len(cells) > n_cells:
         raise ValueError(f"{len(cells)} cells do not fit a line of {n_cells}")
     padded = list(cells) + [0] * (n_cells - len(cells))
-    return np.array([(c >> k) & 1 for c in padded for k in range(6)], bool)
+    return np.array([(c >> k) & 1 for c in padded for k in range(DOTS_PER_CELL)], bool)
 
 
 def dots_to_cells(on):
-    on = np.asarray(on, bool).reshape(-1, 6)
-    return [int(sum(1 << k for k in range(6) if row[k])) for row in on]
+    on = np.asarray(on, bool).reshape(-1, DOTS_PER_CELL)
+    return [int(sum(1 << k for k in range(DOTS_PER_CELL) if row[k])) for row in on]
 
 
 def dot_name(index):
     """'cell 3 dot 5' for line dot index 16 (cells and dots counted from 1)."""
-    return f"cell {index // 6 + 1} dot {index % 6 + 1}"
+    return f"cell {index // DOTS_PER_CELL + 1} dot {index % DOTS_PER_CELL + 1}"
 
 
 @dataclass
@@ -98,7 +99,7 @@ class Display:
 
     @property
     def cells_per_line(self):
-        return len(self.line.dots) // 6
+        return len(self.line.dots) // DOTS_PER_CELL
 
     def show_cells(self, cells, model="stepped", power_loss_at=None):
         """Refresh the line to show ``cells`` (bitmasks, padded with blanks)."""

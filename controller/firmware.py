@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cell.line import Pulse
+from cell.pulses import Pulse
+from coils.model import slot_period
 from dotfe.units import check, unit
 from controller import scheduler
 from controller.plant import sensor_reading
@@ -67,7 +68,7 @@ class Record:
     """What the firmware did in one refresh, in the refresh's own time (s from its start)."""
     phases: list = field(default_factory=list)       # (name, start, end)
     slots: list = field(default_factory=list)        # (t, polarity, dots, chamber dP Pa)
-    pulses: list = field(default_factory=list)       # cell.line.Pulse
+    pulses: list = field(default_factory=list)       # cell.pulses.Pulse
     samples: list = field(default_factory=list)      # (t, sensor reading Pa)
     valves: list = field(default_factory=list)       # (t, valve, open)
     end: float = 0.0
@@ -110,7 +111,7 @@ class Firmware:
         self.erase_limits = self._band_limits(self.erase_level, -1, max_coils)
         self.set_limits = self._band_limits(self.read_level, +1, max_coils)
         width = slot_model.width
-        self.slot_period = self._ticks(width + line.drive.decay_time(width) + coils.pulse.slot_gap)
+        self.slot_period = self._ticks(slot_period(width, coils.pulse.slot_gap, line.drive))
         self.dot_settle = self._ticks(line.settle_time)
         self.pulse_energy, copper = line.drive.energy(width)
         # duty limit: a coil's steady rise, energy x rate x R_th, stays under the allowed rise

@@ -15,7 +15,6 @@ from controller.braille import ALL_SIX_DOTS, UNICODE_BRAILLE_BASE, UNICODE_BRAIL
 from controller.ueb_tables import UNKNOWN_PLACEHOLDER
 
 MODE_DOTS_IO, MODE_UNICODE_BRAILLE, MODE_NO_UNDEFINED = 4, 64, 128
-LOG_OFF = 60000                     # liblouis.h logLevels: LOU_LOG_OFF
 DEFAULT_TABLES_DIR = "/usr/share/liblouis/tables"
 TABLE_EXTENSIONS = (".ctb", ".utb", ".tbl", ".cti", ".uti", ".dis")
 INSTALL_HINT = ("install Debian's liblouis20 and liblouis-data "

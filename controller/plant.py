@@ -24,8 +24,9 @@ class ChamberPlant:
     def _run(self, gauge):
         key = (self.open, round(gauge))
         if key not in self._cache:
-            self._cache[key] = pneumatics.simulate(self.chamber, [(0.0, v, True) for v in self.open],
-                                             self.horizon, initial_gauge=round(gauge))
+            self._cache[key] = pneumatics.simulate(self.chamber,
+                                                   [(0.0, v, True) for v in self.open],
+                                                   self.horizon, initial_gauge=round(gauge))
         return self._cache[key]
 
     @property

@@ -1,8 +1,14 @@
-"""What `braille-sim type` prints: the braille, the refresh plan and the verified outcome."""
+"""`braille-sim type`: a text shown on the simulated display (``type_text``), and what it
+prints: the braille, the refresh plan and the verified outcome of every refresh.
+
+Importing it is cheap (the display, its scheduler and numba load only when one is built), so
+the command line can read ``STEPPED_UP_TO`` for its help."""
+import time
+
 from controller.braille import to_unicode
-from controller.display import dot_name, dots_to_cells
 
 _LISTED = 8          # dots or slots named in full before "and N more"
+STEPPED_UP_TO = 5    # refreshes simulated time-stepped by default; more use the slot model
 
 
 def _listed(items):
@@ -11,6 +17,7 @@ def _listed(items):
 
 
 def refresh_summary(result):
+    from controller.display import dot_name, dots_to_cells   # numba: only once there is a result
     rec, plan = result.record, result.plan
     return {
         "braille": to_unicode(dots_to_cells(result.target_on)).rstrip("\u2800"),
@@ -98,3 +105,52 @@ def text_report(s, results, display):
                f"simulated in {s['simulation_wall_s']:.2f} s ({s['speed_ratio'] or 0:.2g}x the "
                "device time; the first refresh of a run includes compiling)")
     return "\n".join(out)
+
+
+def build_display(config=None, surface=None, progress=None):
+    """A fresh ``Display`` of the device configuration file ``config`` (default: shipped) with
+    dots from the response surface file ``surface`` (default: the shipped one)."""
+    from dotfe.surface import ResponseSurface
+    from controller.config import load_config
+    from controller.display import Display
+    device = load_config(config)
+    surface = ResponseSurface.load(surface) if surface else None
+    return Display.build(device, surface, progress=progress)
+
+
+def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms=None,
+              config=None, surface=None, plot=None, progress=None):
+    """Show ``text`` on a fresh simulated display, line by line (at most ``lines`` display
+    lines, panning), and verify every refresh. ``model``: "stepped" (every pulse time-stepped),
+    "slots" (per-dot dynamic thresholds) or "auto" (stepped up to ``STEPPED_UP_TO`` refreshes
+    or with a plot); ``power_loss_ms``: cut the power that far into the first refresh, then
+    power up and recover; ``plot``: a PNG file of the timeline. Returns (summary dict, its
+    text report); ``summary["all_correct"]`` says whether every dot ended where it should."""
+    from controller.layout import pages
+    from controller.translate import UntranslatableError, translate
+    try:
+        translation = translate(text, grade=grade, table=table)
+    except UntranslatableError as err:
+        raise err.with_hint("the display shows only what the table translates") from None
+    if plot:
+        from controller.timeline_plot import check_plot_path
+        check_plot_path(plot)
+        if model == "slots":
+            raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
+    display = build_display(config, surface, progress)
+    shown = pages(translation, display.cells_per_line)[:lines]
+    model = model if model != "auto" else (
+        "stepped" if len(shown) <= STEPPED_UP_TO or plot else "slots")
+    start = time.perf_counter()
+    results, recovery = [], None
+    for k, cells in enumerate(shown):
+        loss = power_loss_ms * 1e-3 if (k == 0 and power_loss_ms is not None) else None
+        results.append(display.show_cells(cells, model, power_loss_at=loss))
+        if loss is not None:
+            recovery = display.power_up(model)
+    wall = time.perf_counter() - start
+    if plot:
+        from controller.timeline_plot import plot_timeline
+        plot_timeline(results + ([recovery] if recovery else []), display, plot)
+    s = summary(translation, shown, results, recovery, display, model, wall)
+    return s, text_report(s, results, display)

@@ -18,8 +18,22 @@ import scipy.sparse as sp
 from dotfe.azimuthal import FourierModes
 from dotfe.continuation import ContinuationFailure, step_parameter
 from dotfe.fabrication import _elastic, clamped_problem
+from dotfe.reading import _Indenter
 
 DEFAULT_MODES = tuple(range(1, 9))
+
+
+def wrinkled(lowest):
+    """The wrinkling rule: a fabricated plate wrinkles instead of forming a smooth shell where
+    some azimuthal mode of its ON state is unstable, a negative lowest eigenvalue or (signed)
+    frequency in ``lowest``, one per mode."""
+    return any(value < 0 for value in lowest)
+
+
+def on_state_frequencies(fm, u_on, modes):
+    """The ON state's lowest frequency (Hz, signed: negative is unstable) per mode n of
+    ``modes``, to 0.01 Hz as the characterization and the surface keep them."""
+    return [round(fm.lowest_frequency(u_on, n), 2) for n in modes]
 
 
 @dataclass
@@ -31,7 +45,7 @@ class FabricationStability:
 
     @property
     def wrinkled(self):
-        return any(ev < 0 for ev in self.at_fabricated.values())
+        return wrinkled(self.at_fabricated.values())
 
     @property
     def first_unstable(self):
@@ -125,7 +139,6 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
     pressure_of = (lambda p: against * p.lam) if load == "pressure" else (lambda p: pressure)
     contact = {}
     if load == "force":
-        from dotfe.reading import _Indenter
         indenter = _Indenter(fab, pressure)
 
     def ev(k, n):

@@ -11,20 +11,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dotfe.continuation import ContinuationFailure, TraceOptions
+from dotfe.asymmetric import on_state_frequencies, path_stability, wrinkled
+from dotfe.azimuthal import FourierModes
 from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
-from dotfe.fabrication import NoBump, fabricate
-from dotfe.loading import SurfaceInstability, critical_load, pressurize
+from dotfe.fabrication import fabricate
+from dotfe.loading import critical_load, pressurize
 from dotfe.reading import blocking_force
+from dotfe.retry import CAREFUL_FABRICATION, CAREFUL_TRACE, StepFailed, run_step
 from dotfe.stability import min_pole_stretch
 
 
 SCHEMA = "braille-sim/dot-characterization/1"
-
-# how a failed step is retried: four times finer continuation, more Newton iterations
-CAREFUL_FABRICATION = {"steps": 64, "newton_iterations": 40}
-CAREFUL_TRACE = {"opts": TraceOptions(ds=0.025, ds_max=0.1, max_steps=1600)}
 
 
 @dataclass
@@ -126,29 +124,22 @@ class _Run:
         self.result, self.progress = result, progress
 
     def __call__(self, name, fn, *args, careful=None, **kwargs):
-        """fn(*args, **kwargs); where it fails and ``careful`` (extra keyword arguments) is
-        given, once more with those: finer continuation steps, more Newton iterations. A step
-        that passes first time is untouched, so its numbers do not depend on the retry."""
+        """fn(*args, **kwargs), retried with ``careful`` (extra keyword arguments) by the policy
+        of ``dotfe.retry``; None where it fails, with the reason in ``result.failures``, and a
+        step that passed on its careful retry named in ``result.retried``."""
         if self.progress:
             self.progress(name)
         t0 = time.perf_counter()
         try:
-            return fn(*args, **kwargs)
-        except (ContinuationFailure, FloatingPointError, RuntimeError) as err:
-            # a surface mode or a plate that makes no bump is physics: finer steps won't help
-            if careful is None or isinstance(err, (SurfaceInstability, NoBump)):
-                self.result.failures.append(f"{name}: {err}")
-                return None
-            first = err
+            out, first = run_step(fn, *args, careful=careful, **kwargs)
+        except StepFailed as failed:
+            self.result.failures.append(f"{name}: {failed}")
+            return None
         finally:
             self.result.seconds[name] = round(time.perf_counter() - t0, 3)
-        try:
-            out = fn(*args, **{**kwargs, **careful})
+        if first is not None:
             self.result.retried.append(f"{name}: {first}")
-            return out
-        except (ContinuationFailure, FloatingPointError, RuntimeError) as err:
-            self.result.failures.append(f"{name}: {err} (and first: {first})")
-            return None
+        return out
 
 
 def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
@@ -214,15 +205,12 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
 
 
 def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
-    from dotfe.asymmetric import path_stability
-    from dotfe.azimuthal import FourierModes
     res.azimuthal_modes = len(modes)
     fm = FourierModes(fab.model)
-    freqs = run("azimuthal modes of the ON state",
-                lambda: [round(fm.lowest_frequency(fab.u_on, n), 2) for n in modes])
+    freqs = run("azimuthal modes of the ON state", on_state_frequencies, fm, fab.u_on, modes)
     if freqs is not None:
         res.azimuthal_frequency_on_Hz = freqs
-        res.wrinkled = any(f < 0 for f in freqs)
+        res.wrinkled = wrinkled(freqs)
     paths = (("writing", field_snap, "field", "asymmetric_mode_writing",
               "critical_field_asymmetric_mT", 1e3, 4),
              ("suction", pressure_snap, "pressure", "asymmetric_mode_pressure",

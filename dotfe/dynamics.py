@@ -14,6 +14,7 @@ import scipy.sparse.linalg as spla
 from dotfe import kinematics as kin
 from dotfe.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.assembly import CsrPattern
+from dotfe.loading import _tangent
 
 
 
@@ -28,7 +29,6 @@ def mass_matrix(model, density=REFERENCE_DENSITY):
 
 def natural_frequency(fab, u=None, density=REFERENCE_DENSITY):
     """Lowest vibration frequency (Hz) of the clamped dot about the equilibrium u (default ON)."""
-    from dotfe.loading import _tangent
     u = fab.u_on if u is None else u
     problem = fab.clamped_problem(_tangent(fab.model))
     _, K, _ = problem.reduced(u, 0.0)

@@ -12,7 +12,6 @@ the solid of revolution is 2 pi R dR dZ: defined here once, for every form that 
 """
 import numpy as np
 
-COMPONENTS = ("rr", "rz", "zr", "zz", "tt")
 IDENTITY = np.array([1.0, 0.0, 0.0, 1.0, 1.0])
 
 

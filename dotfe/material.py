@@ -56,10 +56,6 @@ def _kernel(F, G, K, with_tangent):
     return P, A
 
 
-def min_jacobian(F):
-    return float(np.min((F[0] * F[3] - F[1] * F[2]) * F[4]))
-
-
 def stress_and_tangent(F, G, K, with_tangent=True):
     """P (5, ...) and A (5, 5, ...) at every point of F (5, ...)."""
     shape = F.shape[1:]

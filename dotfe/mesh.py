@@ -34,9 +34,6 @@ class PlateMesh:
         """Location indices on the top face Z = t/2 (where the finger presses)."""
         return self._where(np.isclose(self.locations[1], self.thickness / 2, atol=1e-6 * self.thickness))
 
-    def bottom_face(self):
-        return self._where(np.isclose(self.locations[1], -self.thickness / 2, atol=1e-6 * self.thickness))
-
     def edge_face(self):
         """The clamped edge face R = a0."""
         return self._where(np.isclose(self.locations[0], self.plate_radius, atol=1e-6 * self.thickness))

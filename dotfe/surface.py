@@ -18,12 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
+from dotfe.design import DIRECTIONS, on_to_off_pressure
 from dotfe.surface_file import SurfaceGrid, design_key, read_surface
 
 DEFAULT_SURFACE_NAME = "default_surface.json"
-DIRECTIONS = ("on_to_off", "off_to_on")
-_TABLES = ("height_top_vs_pressure_mm", "critical_field_on_to_off_mT",
-           "critical_field_off_to_on_mT", "blocking_force_mN")
 CURVE_POINTS = 41
 
 
@@ -204,10 +202,9 @@ class DotResponse:
     def critical_field(self, pressure=0.0, direction="on_to_off"):
         """|B_c| (T) that snaps the dot in ``direction`` at chamber pressure difference dP (Pa);
         0 where the pressure alone snaps it."""
-        if direction not in DIRECTIONS:
-            raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
+        # +1 ON -> OFF, -1 OFF -> ON: the mirror dP -> -dP (the pressure that helps this snap)
+        sign = on_to_off_pressure(direction, 1.0)
         s = self._fraction(pressure)
-        sign = 1.0 if direction == "on_to_off" else -1.0   # the pressure that helps this snap
         if sign * s <= -1.0:
             return 0.0
         xs, ys = self.fractions, self.field_tables[direction]
@@ -220,10 +217,6 @@ class DotResponse:
         s = self._fraction(pressure)
         keep = self.fractions >= 0
         return self._lookup(self.fractions[keep], self.force_table[keep], s, "blocking force")
-
-    def height_at(self, pressure=0.0):
-        """Top-surface pole rise (m) of the ON dot at dP (Pa)."""
-        return self._lookup(self.fractions, self.height_table, self._fraction(pressure), "height")
 
     def _lookup(self, xs, ys, s, what):
         if not xs[0] - 1e-9 <= s <= xs[-1] + 1e-9:

@@ -2,27 +2,27 @@
 
 Each design is one ``characterize`` run (fabrication, P_cr, B_c both ways, F, the indentation
 curve) plus its pressure dependence at fixed fractions of its own P_cr. Designs run on a local
-process pool (``workers``) or on an existing Dask cluster (``dask_address``); no cluster code of
-our own. The file is rewritten atomically after every finished design, so an interrupted build,
-rerun with the same grid and configuration, computes only what is missing.
+process pool (``workers``) or on an existing Dask cluster (``dask_address``), through
+``engine.Engine``. The file is rewritten atomically after every finished design, so an
+interrupted build, rerun with the same grid and configuration, computes only what is missing.
 
-The OFF -> ON critical field under pressure comes from the mirror relation
-B_c^{OFF->ON}(dP) = B_c^{ON->OFF}(-dP): the OFF state is the mirror image of the ON state and a
-pressure under the plate acts on the dimple as the same pressure above it acts on the bump. It is
-exact but for the top and bottom faces' areas (0.5 % apart in tests/test_validation.py); at
-dP = 0 both directions are computed.
+The OFF -> ON critical field under pressure comes from the mirror relation of
+``design.on_to_off_pressure`` (B_c^{OFF->ON}(dP) = B_c^{ON->OFF}(-dP), exact but for the top and
+bottom faces' areas); at dP = 0 both directions are computed.
 """
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from importlib import metadata
 from pathlib import Path
+
+import numpy as np
 
 from dotfe.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key,
                                missing_record, read_surface, write_surface)
 from dotfe.units import section_to_mapping
 from dotfe.characterize import characterize, pressure_level
-from dotfe.design import DotDesign
+from dotfe.design import DotDesign, on_to_off_pressure
+from dotfe.engine import Engine
 from dotfe import surface_stability as stability
 
 NOTES = [
@@ -91,8 +91,8 @@ def _pressure_arrays(res, fractions):
         return out
     b_down = at(res.field_sweep_pressure_kPa, res.field_sweep_critical_field_mT,
                 res.critical_field_mT)
-    b_up = list(reversed(b_down))
-    b_up[len(b_up) // 2] = res.critical_field_off_to_on_mT
+    b_up = [res.critical_field_off_to_on_mT if s == 0 else b_down[j]
+            for s, j in zip(fractions, _mirror_levels(fractions))]
     force = at(res.force_sweep_pressure_kPa, res.force_sweep_blocking_force_mN,
                res.blocking_force_mN)
     force = [f if s >= 0 else None for s, f in zip(fractions, force)]
@@ -100,6 +100,14 @@ def _pressure_arrays(res, fractions):
                                             res.height_sweep_top_mm, res.height_top_mm),
             "critical_field_on_to_off_mT": b_down, "critical_field_off_to_on_mT": b_up,
             "blocking_force_mN": force}
+
+
+def _mirror_levels(fractions):
+    """For each pressure level, the index of the level whose ON -> OFF snap an OFF -> ON snap
+    at it mirrors (``design.on_to_off_pressure``): the nearest, as the levels are symmetric
+    to their rounding (1e-6)."""
+    s = np.asarray(fractions)
+    return [int(np.argmin(np.abs(s - on_to_off_pressure("off_to_on", x)))) for x in fractions]
 
 
 def build_command(grid, config_path=None):
@@ -153,43 +161,6 @@ def _resume(path, fresh, say):
 def _order(points):
     """Thick plates first: they are cheap and hold the feasible region; thin ones take longest."""
     return sorted(points, key=lambda p: (-p[0], p[1], p[2]))
-
-
-class Engine:
-    """A local process pool, one process (workers = 1), or a Dask client: submit and collect."""
-
-    def __init__(self, workers=1, dask_address=None):
-        self.client = self.pool = None
-        if dask_address:
-            try:
-                from distributed import Client
-            except ImportError:
-                raise RuntimeError("--dask needs Dask distributed: pip install "
-                                   "'braille-sim[dask]'") from None
-            self.client = Client(dask_address, timeout="20s")
-        elif workers > 1:
-            self.pool = ProcessPoolExecutor(max_workers=workers)
-
-    def run(self, fn, jobs):
-        """Yield fn(*job) results as they finish, in whatever order they finish."""
-        if self.client is not None:
-            from distributed import as_completed as dask_completed
-            futures = [self.client.submit(fn, *job, pure=False) for job in jobs]
-            for fut in dask_completed(futures):
-                yield fut.result()
-        elif self.pool is not None:
-            futures = [self.pool.submit(fn, *job) for job in jobs]
-            for fut in as_completed(futures):
-                yield fut.result()
-        else:
-            for job in jobs:
-                yield fn(*job)
-
-    def close(self):
-        if self.pool is not None:
-            self.pool.shutdown(wait=False, cancel_futures=True)
-        if self.client is not None:
-            self.client.close()
 
 
 def build_surface(path, grid, material, mesh, workers=1, dask_address=None, command=None,

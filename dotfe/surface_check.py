@@ -11,8 +11,9 @@ import numpy as np
 from dotfe.surface import SurfaceRangeError
 from dotfe.surface_file import SurfaceGrid
 from dotfe.units import section_from_mapping
-from dotfe.design import Material, MeshSpec
-from dotfe.surface_build import Engine, design_record
+from dotfe.design import DIRECTIONS, Material, MeshSpec
+from dotfe.engine import Engine
+from dotfe.surface_build import design_record
 
 SMALL_FIELD_MT = 20.0
 
@@ -59,7 +60,7 @@ def compare(surface, record):
            "critical_pressure": float(_relative(dot.critical_pressure, pcr))}
     fields, forces = [], []
     for k, s in enumerate(SurfaceGrid.from_dict(surface.payload["grid"]).pressure_fraction):
-        for direction in ("on_to_off", "off_to_on"):
+        for direction in DIRECTIONS:
             fresh = record[f"critical_field_{direction}_mT"][k]
             if fresh is not None:
                 _append(fields, lambda: dot.critical_field(s * pcr, direction) * 1e3, fresh,

@@ -9,57 +9,63 @@ critical field it gives. Adding them to an existing file computes only these (fa
 dP = 0 field path and the check, with the same first-plain-then-careful retries as
 ``characterize``), so every other number of the file stays as it was.
 """
-from dotfe.asymmetric import path_stability
+from dotfe.asymmetric import on_state_frequencies, path_stability, wrinkled
 from dotfe.azimuthal import FourierModes
-from dotfe.characterize import CAREFUL_FABRICATION, CAREFUL_TRACE
-from dotfe.continuation import ContinuationFailure
 from dotfe.design import DotDesign
-from dotfe.fabrication import NoBump, fabricate
-from dotfe.loading import SurfaceInstability, critical_load
+from dotfe.engine import Engine
+from dotfe.fabrication import fabricate
+from dotfe.loading import critical_load
+from dotfe.retry import CAREFUL_FABRICATION, CAREFUL_TRACE, StepFailed, run_step
+from dotfe.surface_file import design_key, read_surface, write_surface
 
 MODES = 8
-KEYS = ("azimuthal_frequency_on_Hz", "wrinkled", "asymmetric_mode_writing",
-        "critical_field_asymmetric_mT")
 NOTE = (f"azimuthal_frequency_on_Hz: the ON state's lowest frequency for azimuthal modes n = 1.."
         f"{MODES} (negative: unstable); wrinkled: some n unstable at the fabricated state; "
         "critical_field_asymmetric_mT: where the dP = 0 writing path goes unstable to mode "
         "asymmetric_mode_writing before its axisymmetric fold (null: it does not)")
-_TROUBLE = (ContinuationFailure, FloatingPointError, RuntimeError)
+
+
+def record_keys(frequencies, writing_mode, writing_field_mT):
+    """A record's stability keys, the one place they are named: the ON state's lowest frequency
+    per azimuthal mode (None: not computed) and whether the plate wrinkled by that rule
+    (``asymmetric.wrinkled``), and the mode and critical field (mT) where the dP = 0 writing
+    path goes asymmetric (None: it does not, or it was not checked)."""
+    return {"azimuthal_frequency_on_Hz": frequencies or None,
+            "wrinkled": wrinkled(frequencies) if frequencies else None,
+            "asymmetric_mode_writing": writing_mode,
+            "critical_field_asymmetric_mT": writing_field_mT}
 
 
 def from_characterization(res):
     """The record's stability keys from a ``characterize(..., azimuthal_modes=MODES)`` result."""
-    return {"azimuthal_frequency_on_Hz": res.azimuthal_frequency_on_Hz or None,
-            "wrinkled": res.wrinkled, "asymmetric_mode_writing": res.asymmetric_mode_writing,
-            "critical_field_asymmetric_mT": res.critical_field_asymmetric_mT}
+    return record_keys(res.azimuthal_frequency_on_Hz, res.asymmetric_mode_writing,
+                       res.critical_field_asymmetric_mT)
 
 
-def _twice(fn, *args, careful):
-    """fn, and once more carefully where it fails, as ``characterize`` does (not for a plate
-    that makes no bump or a surface instability: those are answers, not numerical trouble)."""
+def _careful(fn, *args, careful):
+    """fn, retried as ``characterize`` retries a step (``dotfe.retry``); where it fails for
+    good, the last attempt's own exception."""
     try:
-        return fn(*args)
-    except (NoBump, SurfaceInstability):
-        raise
-    except _TROUBLE:
-        return fn(*args, **careful)
+        return run_step(fn, *args, careful=careful)[0]
+    except StepFailed as failed:
+        raise failed.error from None
 
 
 def stability_keys(point, material, mesh):
     """The stability keys of one design, computed alone (as characterize computes them)."""
     t_mm, lam, d_mm = point
     design = DotDesign(thickness=t_mm * 1e-3, prestretch=lam, diameter=d_mm * 1e-3)
+    modes = range(1, MODES + 1)
     try:
-        fab = _twice(fabricate, design, material, mesh, careful=CAREFUL_FABRICATION)
+        fab = _careful(fabricate, design, material, mesh, careful=CAREFUL_FABRICATION)
         fm = FourierModes(fab.model)
-        freqs = [round(fm.lowest_frequency(fab.u_on, n), 2) for n in range(1, MODES + 1)]
-        snap = _twice(critical_load, fab, fab.u_on, "field", careful=CAREFUL_TRACE)
-        ps = path_stability(fab, snap, "field", 0.0, tuple(range(1, MODES + 1)), fm)
+        freqs = on_state_frequencies(fm, fab.u_on, modes)
+        snap = _careful(critical_load, fab, fab.u_on, "field", careful=CAREFUL_TRACE)
+        ps = path_stability(fab, snap, "field", 0.0, tuple(modes), fm)
     except (ValueError, ArithmeticError, RuntimeError) as err:
         return {"stability_failure": str(err)}
-    return {"azimuthal_frequency_on_Hz": freqs, "wrinkled": any(f < 0 for f in freqs),
-            "asymmetric_mode_writing": ps.mode,
-            "critical_field_asymmetric_mT": None if ps.load is None else round(abs(ps.load) * 1e3, 4)}
+    return record_keys(freqs, ps.mode,
+                       None if ps.load is None else round(abs(ps.load) * 1e3, 4))
 
 
 def _job(point, material, mesh):
@@ -69,8 +75,6 @@ def _job(point, material, mesh):
 def add_stability(path, material, mesh, workers=1, progress=None):
     """Add the stability keys to every done design of the surface file that lacks them;
     the file is rewritten atomically after each. Returns the number of designs checked."""
-    from dotfe.surface_file import design_key, read_surface, write_surface
-    from dotfe.surface_build import Engine
     say = progress or (lambda text: None)
     payload = read_surface(path)
     index = {design_key(r["thickness_mm"], r["prestretch"], r["diameter_mm"]): r

@@ -1,7 +1,53 @@
+"""Shared fixtures, and the rule for tests that need a system library.
+
+A test that needs ngspice or liblouis carries ``@pytest.mark.needs_library(name, reason)``,
+``reason`` None when the library loads, else why not (the test file computes it, e.g.
+``coils.spice.ngspice_missing_reason()``). Where it is missing the test is skipped, saying
+why, on a laptop; under ``CI=true`` (what .ci/run exports) it fails instead, naming the
+library: CI installs them (tools/sysdeps.sh), so a missing one is a broken CI image, not a
+reason to pass. ``BRAILLE_SIM_HIDE_LIBRARIES=ngspice,liblouis`` makes the named libraries count
+as missing, to try this rule on a machine that has them.
+"""
+import os
+
 import pytest
 
 from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.fabrication import fabricate
+
+SYSTEM_LIBRARIES = ("ngspice", "liblouis")
+HIDE_VARIABLE = "BRAILLE_SIM_HIDE_LIBRARIES"
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "needs_library(name, reason): needs a system library (ngspice, liblouis); "
+        "reason None when it loads. Missing: skipped, but a failure under CI=true")
+
+
+def missing_library_outcome(name, reason, environ=os.environ):
+    """(None | "skip" | "fail", message) for a test needing library ``name``."""
+    if name not in SYSTEM_LIBRARIES:
+        raise ValueError(f"needs_library: unknown system library {name!r}")
+    hidden = [n.strip() for n in environ.get(HIDE_VARIABLE, "").split(",")]
+    if name in hidden:
+        reason = f"hidden by {HIDE_VARIABLE}"
+    if reason is None:
+        return None, ""
+    if environ.get("CI") == "true":
+        return "fail", (f"CI=true: the system library {name} is missing ({reason}); CI must "
+                        "install it (tools/sysdeps.sh) rather than skip its tests")
+    return "skip", f"{name} missing: {reason}"
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_setup(item):
+    for mark in item.iter_markers("needs_library"):
+        outcome, message = missing_library_outcome(*mark.args)
+        if outcome == "fail":
+            pytest.fail(message, pytrace=False)
+        if outcome == "skip":
+            pytest.skip(message)
 
 
 @pytest.fixture(scope="session")

@@ -166,6 +166,22 @@ def test_characterize_reports_the_checks_and_round_trips():
     assert back.azimuthal_frequency_on_Hz == r.azimuthal_frequency_on_Hz
 
 
+def test_one_wrinkling_rule_and_one_set_of_record_keys():
+    """Wrinkled: some ON-state azimuthal frequency negative; a build's record and a record the
+    stability check completes get their keys from ``surface_stability.record_keys``."""
+    from dotfe.asymmetric import wrinkled
+    from dotfe.characterize import Characterization
+    from dotfe.surface_stability import from_characterization, record_keys
+    assert wrinkled([9327.0, -9468.7]) and not wrinkled([9327.0, 9468.7])
+    assert record_keys([9327.0, -9468.7], 1, 251.5) == {
+        "azimuthal_frequency_on_Hz": [9327.0, -9468.7], "wrinkled": True,
+        "asymmetric_mode_writing": 1, "critical_field_asymmetric_mT": 251.5}
+    not_checked = from_characterization(Characterization(0.2, 0.15, 1.45, 4, 26))
+    assert not_checked == dict.fromkeys(("azimuthal_frequency_on_Hz", "wrinkled",
+                                         "asymmetric_mode_writing",
+                                         "critical_field_asymmetric_mT"))
+
+
 @pytest.mark.slow
 def test_wrinkling_sets_in_part_way_through_the_push():
     """A thin plate (t = 0.025 mm, D/t = 58, lambda = 0.1): the push followed back from the

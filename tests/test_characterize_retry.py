@@ -1,4 +1,7 @@
-"""A failed FE step is retried once, more carefully; physics outcomes are not retried."""
+"""A failed FE step is retried once, more carefully; physics outcomes are not retried
+(``dotfe.retry``, the one policy of ``characterize`` and ``surface_stability``)."""
+import pytest
+
 from dotfe.characterize import Characterization, _Run
 from dotfe.continuation import ContinuationFailure
 from dotfe.loading import SurfaceInstability
@@ -48,3 +51,42 @@ def test_both_reasons_are_kept_when_the_retry_fails_too():
 
     assert _Run(res, None)("trace", step, careful={"fine": True}) is None
     assert res.failures == ["trace: fine (and first: coarse)"]
+
+
+def test_the_stability_check_retries_by_the_same_policy():
+    from dotfe.surface_stability import _careful
+    calls = []
+
+    def stalls_once(fine=False):
+        calls.append(fine)
+        if not fine:
+            raise ContinuationFailure("path stalled")
+        return 42
+
+    assert _careful(stalls_once, careful={"fine": True}) == 42 and calls == [False, True]
+
+    def face_mode(fine=False):
+        calls.append(fine)
+        raise SurfaceInstability("face mode")
+
+    calls.clear()
+    with pytest.raises(SurfaceInstability, match="^face mode$"):
+        _careful(face_mode, careful={"fine": True})
+    assert calls == [False]
+
+    def always(fine=False):
+        raise ContinuationFailure("fine" if fine else "coarse")
+
+    with pytest.raises(ContinuationFailure, match="^fine$"):   # the last attempt's own error
+        _careful(always, careful={"fine": True})
+
+
+def test_errors_that_are_not_numerical_trouble_pass_through():
+    res = _result()
+
+    def bad_input(fine=False):
+        raise ValueError("not a design")
+
+    with pytest.raises(ValueError):
+        _Run(res, None)("fabrication", bad_input, careful={"fine": True})
+    assert res.failures == [] and res.retried == []

@@ -10,7 +10,7 @@ from coils.config import BridgeConfig, CoilSystemConfig, CoreConfig, SupplyConfi
 from coils.drive import PULSE_START, PulseLibrary, circuit_spec, simulate
 
 REASON = spice.ngspice_missing_reason()
-pytestmark = pytest.mark.skipif(REASON is not None, reason=REASON or "")
+pytestmark = pytest.mark.needs_library("ngspice", REASON)   # tests/conftest.py
 
 R_COIL, L_COIL = 5.312, 35.6e-6
 # The air-core coil: a linear inductor, the circuit these closed forms describe (the cored

@@ -14,7 +14,7 @@ from coils.drive import (PULSE_START, PulseLibrary, circuit_spec, core_flux_tabl
 from coils.geometry import coil_properties
 
 REASON = spice.ngspice_missing_reason()
-needs_ngspice = pytest.mark.skipif(REASON is not None, reason=REASON or "")
+needs_ngspice = pytest.mark.needs_library("ngspice", REASON)   # tests/conftest.py
 
 CONFIG = CoilSystemConfig()
 R_COIL = coil_properties(CONFIG.coil).resistance

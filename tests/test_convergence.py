@@ -1,4 +1,5 @@
-"""Mesh convergence of the production mesh (slow: run with `make test-slow`).
+"""Mesh convergence of the production mesh (slow: `make test` runs it; plain pytest and
+`make test-fast` skip it, by the `-m 'not slow'` in pyproject.toml).
 
 The production mesh (6 P2 elements through t, aspect ratio 1) against its refinement (every
 element split in two both ways: 12 through t), at the default design t = 0.2 mm, lambda = 0.15.

@@ -35,10 +35,47 @@ def test_smallest_assist_works_and_a_smaller_one_does_not(space, small_surface):
     assert checked >= 1
 
 
-def test_the_assist_never_exceeds_the_critical_pressure(space):
-    for p in space.points:
-        if p.assist_kPa is not None:
-            assert p.assist_kPa <= 0.9 * p.critical_pressure_kPa + 1e-9
+def test_the_assist_meets_its_constraints_and_a_step_less_does_not(space, small_surface):
+    """The reported assist levels of the test surface and of the shipped one (whose thin dots
+    need an overpressure to read: the test surface's all read at dP = 0), read back against
+    each surface's own values. Writing: at
+    |dP| = write pressure B_c <= 500 mT both ways (suction for ON->OFF, overpressure for
+    OFF->ON); reading: at dP = read pressure F >= 50 mN. One search step (0.005 P_cr) less fails
+    (unless the level is 0, or the surface cannot say there: the search skips levels the FE did
+    not compute, then the answer is only an upper bound). Tolerance: the answers are rounded to
+    0.01 kPa, so 1e-6 T / 1e-6 N at the level itself."""
+    from dotfe.surface import ResponseSurface, SurfaceRangeError
+    b_max, f_min = MAX_CRITICAL_FIELD_MT * 1e-3, MIN_BLOCKING_FORCE_MN * 1e-3
+
+    def write_field(dot, p):
+        return max(dot.critical_field(-p, "on_to_off"), dot.critical_field(p, "off_to_on"))
+
+    shipped = ResponseSurface.load()
+    checked = {"write": 0, "read": 0}
+    for surface, p in ([(small_surface, p) for p in space.points]
+                       + [(shipped, p) for p in design_space(shipped).points]):
+        if p.assist_kPa is None:
+            continue
+        assert p.assist_kPa == max(p.write_pressure_kPa, p.read_pressure_kPa)
+        dot = surface.dot(p.thickness_mm, p.prestretch, p.diameter_mm)
+        step = 0.005 * dot.critical_pressure
+        # the answers are rounded to 0.01 kPa: one found at the last level, 0.9 P_cr, may be
+        # rounded past it (and off the tables), by at most half a unit
+        top = 0.9 * dot.critical_pressure
+        assert max(p.write_pressure_kPa, p.read_pressure_kPa) * 1e3 <= top + 5.0 + 1e-9
+        w, r = (min(x * 1e3, top) for x in (p.write_pressure_kPa, p.read_pressure_kPa))
+        assert write_field(dot, w) <= b_max + 1e-6
+        assert dot.blocking_force(r) >= f_min - 1e-6
+        for name, level, fails in (("write", w, lambda q: write_field(dot, q) > b_max),
+                                   ("read", r, lambda q: dot.blocking_force(q) < f_min)):
+            if level < step / 2:
+                continue
+            try:
+                assert fails(level - step), (name, p.thickness_mm, p.prestretch, level)
+            except SurfaceRangeError:
+                continue
+            checked[name] += 1
+    assert checked["write"] >= 1 and checked["read"] >= 1, checked
 
 
 def test_design_command_prints_the_map_and_writes_figures(small_surface, tmp_path, capsys):

@@ -2,10 +2,14 @@
 import numpy as np
 import pytest
 
-from cell.dots import DotArray, DynamicsConfig, ScatterConfig
+from cell.dots import DotArray, DynamicsConfig, ScatterConfig, pressure_snaps
+from cell.line import Line
+from cell.pneumatics import ChamberConfig
+from coils.model import Drive
 from dotfe.design import DotDesign
 
 DESIGN = DotDesign(thickness=0.25e-3, prestretch=0.16)
+DRIVE = Drive(voltage=24.0, resistance=5.4, inductance=35.6e-6, diode_drop=0.8)
 
 
 def _line(surface, seed, n=12, std=0.004e-3):
@@ -33,17 +37,28 @@ def test_without_scatter_every_dot_is_the_surface_design(small_surface):
 
 
 def test_pressure_alone_snaps_at_each_dots_own_critical_pressure(small_surface):
-    line = _line(small_surface, 3)
-    pcr = line.critical_pressure
-    on = np.ones(len(line), bool)
-    below = line.pressure_snaps(-0.99 * pcr, on)
-    at = line.pressure_snaps(-1.0 * pcr, on)
-    assert not below.any() and at.all()
-    # a common chamber pressure between the weakest and the strongest dot snaps only some
-    mid = -np.median(pcr)
-    snapped = line.pressure_snaps(np.full(len(line), mid), on)
-    assert snapped.any() and not snapped.all()
-    assert np.array_equal(snapped, pcr <= -mid)
+    """The rule (``pressure_snaps``, which the line's quasi-static search applies): ON dots snap
+    at dP <= -P_cr, OFF dots at dP >= P_cr, and a pressure of the other sign only presses a dot
+    into its well. Through the line: a chamber sucked toward a level between the weakest and
+    the strongest dot's -P_cr snaps exactly the dots whose own P_cr lies below that level, each
+    when its chamber passes its -P_cr (within 2 %: the snaps are found on a 0.1 ms grid)."""
+    dots = _line(small_surface, 3)
+    pcr = dots.critical_pressure
+    on, off = np.ones(len(dots), bool), np.zeros(len(dots), bool)
+    assert not pressure_snaps(np.full(len(dots), -0.99), on).any()
+    assert pressure_snaps(np.full(len(dots), -1.0), on).all()
+    assert not pressure_snaps(0.99, off).any() and pressure_snaps(1.0, off).all()
+    assert not pressure_snaps(1.5, on).any() and not pressure_snaps(-1.5, off).any()
+    mid = float(np.median(pcr))
+    line = Line(dots, 0.1 * np.eye(len(dots)), DRIVE, ChamberConfig(vacuum_gauge_pressure=-mid))
+    run = line.simulate([], [(0.0, "vacuum", True)], 1.0, on)
+    weak = pcr < mid
+    assert weak.any() and not weak.all()
+    assert np.array_equal(run.final_on, ~weak)
+    assert {s[3] for s in run.snaps} == {"pressure"}
+    for t, d, direction, _ in run.snaps:
+        assert direction == "on_to_off"
+        assert run.dot_pressure(t)[d] == pytest.approx(-pcr[d], rel=0.02)
 
 
 def test_a_design_outside_the_surface_is_a_clear_error(small_surface):

@@ -39,14 +39,38 @@ def test_random_texts_refresh_with_every_dot_correct(new_display):
 
 
 def test_slot_model_agrees_with_the_stepped_line(new_display):
-    """The same refreshes through both models end in the same dot states (the slot model's
-    thresholds come from the same snap dynamics)."""
+    """The same refreshes through both models end in the same dot states, and dot by dot the
+    same thing happens: the slot model's windows (thresholds from the same snap dynamics,
+    applied slot by slot) say which slot flips each dot; the time-stepped line, integrated
+    independently, must snap exactly those dots, once each, in that direction, between the
+    start of that slot and the start of the next (the one firmware record drives both)."""
     rng = np.random.default_rng(5)
     stepped, slots = new_display(), new_display()
+    slot_model = stepped.slot_model
+    checked = 0
     for cells in _lines(stepped, rng, 3):
         a, b = stepped.show_cells(cells, "stepped"), slots.show_cells(cells, "slots")
         assert np.array_equal(a.final_on, b.final_on)
-        assert a.refresh_time == pytest.approx(b.refresh_time, abs=2e-3)
+        assert np.array_equal(a.final_on, a.target_on)
+        starts = [t for t, *_ in a.record.slots] + [a.record.end]
+        predicted, on = {}, a.initial_on.copy()
+        for i, (t, polarity, coils, pressure) in enumerate(a.record.slots):
+            after = slot_model.apply(on, coils, polarity, pressure)
+            for d in np.nonzero(after != on)[0]:
+                assert d not in predicted, f"slot model flips dot {d} twice"
+                predicted[int(d)] = (i, "off_to_on" if after[d] else "on_to_off")
+            on = after
+        snapped = {}
+        for when, d, direction, cause in a.run.snaps:
+            assert d not in snapped, f"dot {d} snapped twice in the stepped line"
+            snapped[d] = (when, direction, cause)
+        assert set(snapped) == set(predicted)
+        for d, (i, direction) in predicted.items():
+            when, got, cause = snapped[d]
+            assert (got, cause) == (direction, "field")
+            assert starts[i] <= when < starts[i + 1], (d, when, starts[i], starts[i + 1])
+            checked += 1
+    assert checked >= 20            # the three lines change many dots
 
 
 @pytest.mark.parametrize("phase, fraction", [("suction", 0.5), ("erase", 0.5), ("set", 0.3),
@@ -109,7 +133,9 @@ def test_ignoring_crosstalk_snaps_a_dot_the_scheduler_protects(small_surface):
     snap it (the time-stepped line says so); the scheduler's plan keeps each dot under the
     guard (0.5 B_c: one coil at a time here) and every dot ends correct."""
     from cell.dots import DotArray, DynamicsConfig, ScatterConfig
-    from cell.line import Drive, Line, Pulse
+    from cell.line import Line
+    from cell.pulses import Pulse
+    from coils.model import Drive
     from cell.slot_model import SlotModel
     from controller.config import DeviceConfig
     from controller.scheduler import check_slots

@@ -13,8 +13,11 @@ import pytest
 from scipy.optimize import brentq
 
 from cell.dots import DotArray, DynamicsConfig, ScatterConfig
-from cell.line import Drive, Line, Pulse
-from cell.pneumatics import ChamberConfig, ValveConfig, simulate
+from cell.line import Line
+from cell.pneumatics import ChamberConfig, simulate
+from cell.pulses import Pulse
+from cell.valves import ValveConfig
+from coils.model import Drive
 from dotfe.design import DotDesign
 
 DRIVE = Drive(voltage=24.0, resistance=5.4, inductance=35.6e-6, diode_drop=0.8)

@@ -11,17 +11,18 @@ from controller.braille import NORTH_AMERICAN_BRAILLE_ASCII, from_unicode
 from controller.translate import UntranslatableError, translate
 
 
-def _louis_available():
+def _louis_missing_reason():
+    """None when liblouis and its tables load, else why not."""
     try:
         louis.library()
         louis.find_table("en-ueb-g2.ctb")
-    except (louis.LouisUnavailable, louis.TableNotFound):
-        return False
-    return True
+    except (louis.LouisUnavailable, louis.TableNotFound) as err:
+        return str(err)
+    return None
 
 
-needs_louis = pytest.mark.skipif(
-    not _louis_available(), reason="liblouis not installed (apt-get install liblouis20 liblouis-data)")
+# skipped where liblouis is missing, a failure under CI=true (tests/conftest.py)
+needs_louis = pytest.mark.needs_library("liblouis", _louis_missing_reason())
 
 
 @needs_louis

@@ -1,5 +1,7 @@
 """Margins of the half-select scheme: the crosstalk bound, the margin's zero, the command and its
 figures."""
+import json
+
 import numpy as np
 import pytest
 import yaml
@@ -28,31 +30,70 @@ def test_selected_margin_is_zero_where_the_field_meets_the_largest_threshold(sma
     assert phase_margins(dots, k, 1.01 * b_max / 0.1, 0.0, "on_to_off", 1).selected > 0
 
 
-def _small_device(tmp_path):
-    """One cell of t = 0.25 mm, lambda = 0.16 dots (the test surface's grid) with scatter."""
+def _small_device(tmp_path, supply_voltage_V=None):
+    """One cell of t = 0.25 mm, lambda = 0.16 dots (the test surface's grid) with scatter;
+    ``supply_voltage_V`` replaces the 24 V rail."""
     cfg = {"dot": {"thickness_mm": 0.25, "prestretch": 0.16},
            "coils": {"layout": {"cells_per_line": 1}},
            "cell": {"scatter": {"thickness_std_mm": 0.002, "prestretch_std": 0.002}}}
-    path = tmp_path / "device.yaml"
+    if supply_voltage_V is not None:
+        cfg["coils"]["supply"] = {"voltage_V": supply_voltage_V}
+    path = tmp_path / f"device_{supply_voltage_V}.yaml"
     path.write_text(yaml.safe_dump(cfg))
     return path
 
 
-def test_margins_command_explains_the_verdict(small_surface, tmp_path, capsys):
-    """The report names both phases, the yield and a verdict that matches the exit code; with
-    --plot DIR it writes the two PNGs (magic bytes) and names them."""
-    code = main(["margins", "--config", str(_small_device(tmp_path)), "--surface",
-                 str(small_surface.path), "--lines", "3", "--plot", str(tmp_path / "figs")])
+def test_margins_command_reports_both_phases_and_writes_figures(small_surface, tmp_path, capsys):
+    """The report names both phases, the yield and a verdict; with --plot DIR it writes the two
+    PNGs (magic bytes) and names them."""
+    main(["margins", "--config", str(_small_device(tmp_path)), "--surface",
+          str(small_surface.path), "--lines", "3", "--plot", str(tmp_path / "figs")])
     captured = capsys.readouterr()
     out = captured.out
     assert "erase at dP" in out and "set at dP" in out and "write yield" in out
-    verdict = out.strip().splitlines()[-1]
-    assert verdict.startswith("THE DEVICE")
-    assert (code == 0) == verdict.startswith("THE DEVICE WORKS")
+    assert out.strip().splitlines()[-1].startswith("THE DEVICE")
     written = sorted((tmp_path / "figs").iterdir())
     assert [p.name for p in written] == ["margins_read.png", "margins_write.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f"wrote {p}" in captured.err
                for p in written)
+
+
+def test_too_weak_a_field_fails_and_names_the_binding_constraint(small_surface, tmp_path,
+                                                                capsys):
+    """A 3 V rail in place of 24 V: the pulse current, and the field at the selected dot, fall
+    about tenfold, below the largest B_c of the dots (checked on the JSON's own fields, not on
+    the verdict), so the command must say the device does not work, exit 1, and name a selected
+    dot that does not switch as the binding constraint."""
+    config = str(_small_device(tmp_path, supply_voltage_V=3.0))
+    code = main(["margins", "--config", config, "--surface", str(small_surface.path),
+                 "--lines", "2", "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 1
+    weak = [phase for phase in ("erase", "set")
+            if data[phase]["selected_field_mT"] < data[phase]["max_critical_field_mT"]]
+    assert weak, data                        # the premise: the field is too weak somewhere
+    assert not data["works"]
+    assert data["binding"] in {f"{phase}: a selected dot does not switch" for phase in weak}
+    code = main(["margins", "--config", config, "--surface", str(small_surface.path),
+                 "--lines", "2"])
+    verdict = capsys.readouterr().out.strip().splitlines()[-1]
+    assert code == 1
+    assert verdict == f"THE DEVICE DOES NOT WORK as configured: {data['binding']}"
+
+
+@pytest.mark.slow
+def test_the_shipped_device_works(capsys):
+    """The shipped configuration on the shipped surface (about 15 s to build its line): every
+    static margin positive, so exit 0; its selected fields exceed every B_c and its worst
+    crosstalk stays below them (the JSON's own fields, checked here one by one)."""
+    assert main(["margins", "--lines", "2", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    for phase in ("erase", "set"):
+        m = data[phase]
+        assert m["unknown"] == 0
+        assert m["selected_field_mT"] > m["max_critical_field_mT"]
+        assert m["worst_crosstalk_ratio"] < 1.0
+    assert data["read_window_kPa"] is not None and data["works"]
 
 
 def test_unknown_thresholds_mean_the_device_is_not_shown_to_work():
@@ -70,7 +111,8 @@ def test_margin_figures_draw_the_margins_numbers(small_surface, tmp_path):
     holds the finger exactly over the read window, and both files are PNGs. The coils are a
     test matrix (own field 1.3 B_c(0), 2 % of it on every other dot): Line.build's coil model
     would take 15 s."""
-    from cell.line import Drive, Line
+    from cell.line import Line
+    from coils.model import Drive
     from cell.margins import device_margins
     from cell.margins_plots import plot_margins
     from controller.config import load_config

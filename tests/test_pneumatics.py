@@ -11,9 +11,9 @@ import pytest
 from scipy.integrate import cumulative_trapezoid
 
 from dotfe.units import from_si, to_si
-from cell.pneumatics import (ANR_DENSITY, ANR_TEMPERATURE, R_AIR, ChamberConfig, ValveConfig,
-                             flow_function, orifice_mass_flow, simulate, steady_pressure,
-                             switching_times)
+from cell.pneumatics import ChamberConfig, simulate, steady_pressure, switching_times
+from cell.valves import (ANR_DENSITY, ANR_TEMPERATURE, R_AIR, ValveConfig, flow_function,
+                         orifice_mass_flow)
 
 C = 0.08e-8           # m^3/(s Pa), the default valve
 V = 5000e-9           # m^3, the default chamber
@@ -216,7 +216,43 @@ def test_bigger_conductance_switches_faster():
     assert slow_times.overpressure_gauge == base.supply_gauge_pressure
     assert fast_times.to_suction == pytest.approx(slow_times.to_suction / 2, rel=1e-3)
     assert fast_times.to_overpressure == pytest.approx(slow_times.to_overpressure / 2, rel=1e-3)
-    assert slow_times.cycle == slow_times.to_suction + slow_times.to_overpressure
+
+
+def _band_entry(run, start, end, target, band):
+    """Time after ``start`` from which |dP - target| <= band holds up to ``end``, read off the
+    run's uniform output grid: the last sample outside the band and the next one, the band
+    edge between them linearly interpolated."""
+    keep = (run.t >= start) & (run.t <= end)
+    t, excess = run.t[keep], np.abs(run.gauge[keep] - target) - band
+    i = np.nonzero(excess > 0)[0][-1]
+    return t[i] + (t[i + 1] - t[i]) * excess[i] / (excess[i] - excess[i + 1]) - start
+
+
+@pytest.mark.parametrize("leak", [0.0, 0.01e-8])
+def test_switching_times_are_what_a_refresh_cycle_of_the_chamber_takes(leak):
+    """One time-stepped run through a refresh's valve commands (from the read level, vacuum
+    open for 0.6 s, then supply open for 0.6 s), sampled every 20 us: the time each phase takes
+    to enter its settle band (max(1 kPa, 2 % of the level), around the level the run settles
+    at, not steady_pressure's) is switching_times', and their sum is its cycle. With a leak the
+    levels are not the sources' pressures. Within 1e-6 s (1e-5 of the times): the interpolated
+    crossing on the 20 us grid is off by at most h^2 / (8 tau) = 1e-9 s, the solver runs at
+    rtol 1e-9, and after 0.6 s (8 time constants of 63 ms past the band) each plateau is within
+    1e-3 Pa of the steady level (checked), which moves a band entry by under 1e-7 s (the
+    pressure still moves 15 kPa/s at the band's edge)."""
+    config = ChamberConfig(leak_conductance=leak)
+    times = switching_times(config)
+    t1, t2 = 0.6, 1.2
+    commands = [(0.0, "vacuum", True), (t1, "vacuum", False), (t1, "supply", True)]
+    run = simulate(config, commands, t2, initial_gauge=times.overpressure_gauge,
+                   output_step=2e-5)
+    low, high = run.gauge[run.t <= t1][-1], run.gauge[-1]
+    assert low == pytest.approx(times.suction_gauge, abs=1e-3)
+    assert high == pytest.approx(times.overpressure_gauge, abs=1e-3)
+    down = _band_entry(run, 0.0, t1, low, max(1e3, 0.02 * abs(low)))
+    up = _band_entry(run, t1, t2, high, max(1e3, 0.02 * abs(high)))
+    assert down == pytest.approx(times.to_suction, abs=1e-6)
+    assert up == pytest.approx(times.to_overpressure, abs=1e-6)
+    assert down + up == pytest.approx(times.cycle, abs=2e-6)
 
 
 # ---------------------------------------------------------------- bad input

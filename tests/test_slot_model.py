@@ -7,9 +7,11 @@ import numpy as np
 import pytest
 
 from cell.dots import DotArray, DynamicsConfig, ScatterConfig
-from cell.line import Drive, Line, Pulse
+from cell.line import Line
 from cell.pneumatics import ChamberConfig
+from cell.pulses import Pulse
 from cell.slot_model import SlotModel
+from coils.model import Drive
 from dotfe.design import DotDesign
 
 DRIVE = Drive(voltage=24.0, resistance=5.4, inductance=35.6e-6, diode_drop=0.8)

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cell.snap import SnapModel, complete_path
+from cell.snap import SnapModel, complete_path, run_from_rest
 
 DENSITY = 2400.0
 
@@ -83,3 +83,22 @@ def test_undamped_motion_conserves_energy(model):
     energy = 0.5 * v ** 2 + u
     depth = abs(u.min())
     assert np.ptp(energy[5:-5]) < 1e-2 * depth
+
+
+def test_run_from_rest_starts_at_rest_and_mirrors_between_the_wells(model):
+    """``run_from_rest``, the drive-and-integrate the line, the slot model and the margins
+    share: (1) under the pressure's drive alone a dot starts at its static position and stays
+    there (1e-9: the integrator's rounding); (2) the model is odd about the flat state, so an
+    OFF dot under the negated drives (field and pressure) moves as 2 - x of the ON dot, to
+    1e-9, and both snap (a 1.3 B_c pulse of 3 natural periods at beta_p = +-0.2)."""
+    damped = SnapModel(model.path_x, model.path_b, model.omega, np.full(1, 0.1))
+    dt = damped.time_step()
+    n = int(20 * 2 * np.pi / damped.omega[0] / dt)
+    beta_p = np.array([0.2])
+    hist, _, on = run_from_rest(damped, np.zeros((n, 1)), beta_p, [True], dt)
+    assert on[0] and np.ptp(hist[:, 0]) < 1e-9 and hist[0, 0] > 0
+    pulse = np.where(np.arange(n) * dt < 3 * 2 * np.pi / damped.omega[0], 1.3, 0.0)[:, None]
+    h_on, _, on_after = run_from_rest(damped, pulse, beta_p, [True], dt)
+    h_off, _, off_after = run_from_rest(damped, -pulse, -beta_p, [False], dt)
+    assert np.max(np.abs(h_off - (2.0 - h_on))) < 1e-9
+    assert not on_after[0] and off_after[0]

@@ -38,12 +38,43 @@ def test_pressure_alone_snaps_at_the_critical_pressure(small):
     assert dot.critical_field(-0.95 * pcr, "on_to_off") == pytest.approx(b90 / 2, rel=1e-9)
 
 
-def test_mirror_relation_between_directions(small):
-    # B_c(OFF -> ON, dP) = B_c(ON -> OFF, -dP): stored that way, and exact at dP = 0 from the FE
-    dot = small.dot(0.23, 0.17)
-    for p in (-30e3, -5e3, 0.0, 12e3):
-        assert dot.critical_field(p, "off_to_on") == pytest.approx(
-            dot.critical_field(-p, "on_to_off"), rel=1e-6)
+def test_mirror_symmetry_where_both_directions_are_computed(small):
+    """Mirror symmetry z -> -z at dP = 0: B_c(ON->OFF) = B_c(OFF->ON). At dP = 0 the surface
+    build traces both snaps separately (from the ON state, field down; from the OFF state, field
+    up), so every design of the test surface and of the shipped one is a check. The mesh is its
+    own mirror image: only the solver tolerance and the 1e-4 mT rounding of the file differ,
+    rel 1e-3 (as tests/test_validation.py allows the direct FE comparison)."""
+    from dotfe.surface import ResponseSurface
+    checked = 0
+    for surface in (small, ResponseSurface.load()):
+        zero = int(np.flatnonzero(surface.fractions == 0.0)[0])
+        for rec in surface.records:
+            if rec["status"] != "done":
+                continue
+            down = rec["critical_field_on_to_off_mT"][zero]
+            up = rec["critical_field_off_to_on_mT"][zero]
+            assert up == pytest.approx(down, rel=1e-3), (rec["thickness_mm"], rec["prestretch"])
+            checked += 1
+    assert checked >= 4 + 50
+
+
+def test_stored_off_to_on_field_under_pressure_matches_a_fresh_fe_trace(small, default_dot):
+    """Away from dP = 0 the surface stores B_c(OFF->ON, dP) as B_c(ON->OFF, -dP) (the mirror
+    relation). Trace the OFF->ON snap itself, from the OFF state under +0.45 P_cr, on the same
+    design and mesh the test surface was built with (t = 0.2 mm, lambda = 0.15, 4 x aspect 2):
+    it must agree with the stored value up to which face the pressure acts on, 5 % (measured
+    0.5 % at 30 kPa in tests/test_validation.py)."""
+    from dotfe.characterize import pressure_level
+    from dotfe.loading import critical_load, pressurize
+    rec = small.record(0.2, 0.15)
+    k = int(np.flatnonzero(np.isclose(small.fractions, 0.45))[0])
+    dp = pressure_level(0.45, rec["critical_pressure_kPa"]) * 1e3
+    stored = rec["critical_field_off_to_on_mT"][k] * 1e-3
+    assert default_dot.design.thickness == 0.2e-3 and default_dot.design.prestretch == 0.15
+    fresh = critical_load(default_dot, pressurize(default_dot, default_dot.u_off, dp), "field", dp)
+    assert fresh.critical_load == pytest.approx(stored, rel=0.05)
+    # and the pressure matters at this level: the mirror relation is not just B_c(0)
+    assert abs(fresh.critical_load - rec["critical_field_off_to_on_mT"][k - 1] * 1e-3) > 0.05 * stored
 
 
 def test_suction_lowers_and_overpressure_raises_the_erase_field(small):

@@ -14,7 +14,7 @@ import sys
 
 import pytest
 
-from controller import cli_text
+from controller.cli import translate as translate_cmd
 from controller.braille import (EightDotError, NORTH_AMERICAN_BRAILLE_ASCII, cell, dots,
                                 from_brf, from_unicode, to_brf, to_unicode)
 from controller.translate import Translation, UntranslatableError, translate
@@ -161,9 +161,9 @@ def test_bad_arguments():
 
 
 def _cli(argv, capsys):
-    """Run the translate subcommand as controller/cli.py's main does: (status, out, err)."""
+    """Run the translate subcommand as controller.cli's main does: (status, out, err)."""
     parser = argparse.ArgumentParser(prog="braille-sim")
-    cli_text.register(parser.add_subparsers(dest="command", required=True))
+    translate_cmd.register(parser.add_subparsers(dest="command", required=True))
     args = parser.parse_args(argv)
     try:
         status = args.run(args)
@@ -201,8 +201,8 @@ def test_cli_grade_and_table_are_exclusive(capsys):
 def test_registered_in_the_main_command(capsys):
     from controller import cli
     if "translate" not in cli.build_parser().format_help():
-        pytest.skip("controller/cli.py does not register the translate subcommand yet "
-                    "(needs: from controller import cli_text; cli_text.register(sub))")
+        pytest.skip("controller.cli does not register the translate subcommand yet "
+                    "(needs: 'translate' in controller.cli.SUBCOMMANDS)")
     assert cli.main(["translate", "--brf", "Hello, world!"]) == 0
     assert capsys.readouterr().out == ",HELLO1 WORLD6\n"
     assert cli.main(["translate", "\u2603"]) == 2

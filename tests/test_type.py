@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from controller import cli_type
+from controller import report_type
 from controller.cli import main
 from controller.layout import pages, wrap
 from controller.translate import translate
@@ -31,7 +31,7 @@ def test_each_text_line_starts_a_display_line():
 
 @pytest.fixture
 def typed(monkeypatch, new_display, capsys):
-    monkeypatch.setattr(cli_type, "_display", lambda args: new_display())
+    monkeypatch.setattr(report_type, "build_display", lambda *args, **kw: new_display())
 
     def run(*argv):
         code = main(["type", *argv])

@@ -1,13 +1,12 @@
 """`braille-sim type "TEXT"`: the main job. The text in braille on the simulated display, the
 firmware's refresh plan, and the verified outcome of every refresh a reader would see."""
+import argparse
 import json
 import sys
-import time
 from pathlib import Path
 
-from controller.translate import UntranslatableError, translate
-
-STEPPED_UP_TO = 5        # refreshes simulated time-stepped by default; more use the slot model
+from controller.cli.common import add_config, say
+from controller.report_type import STEPPED_UP_TO
 
 
 def register(sub):
@@ -26,7 +25,7 @@ def register(sub):
                    f"(fast); auto: stepped up to {STEPPED_UP_TO} refreshes")
     p.add_argument("--power-loss-ms", type=_not_negative, metavar="T", help="cut the power T "
                    "ms into the first refresh, then power up and recover")
-    p.add_argument("--config", metavar="FILE", help="device configuration (YAML); default: shipped")
+    add_config(p)
     p.add_argument("--surface", metavar="FILE", help="response surface (default: the shipped one)")
     p.add_argument("--plot", metavar="FILE", help="write the timeline (chamber pressure, coil "
                    "currents, dot states) as PNG")
@@ -36,7 +35,6 @@ def register(sub):
 
 
 def _not_negative(text):
-    import argparse
     try:
         value = float(text)
     except ValueError:
@@ -47,6 +45,7 @@ def _not_negative(text):
 
 
 def _text(args):
+    """The text to show: the argument, standard input ('-') or --file."""
     if (args.text is None) == (args.file is None):
         raise ValueError("give the text or --file FILE (one of them)")
     if args.file:
@@ -60,52 +59,19 @@ def _text(args):
     return sys.stdin.read().rstrip("\n") if args.text == "-" else args.text
 
 
-def _display(args):
-    from dotfe.surface import ResponseSurface
-    from controller.config import load_config
-    from controller.display import Display
-    config = load_config(args.config)
-    surface = ResponseSurface.load(args.surface) if args.surface else None
-    say = None if args.json else (lambda s: print(f"  ... {s}", file=sys.stderr, flush=True))
-    return Display.build(config, surface, progress=say)
-
-
 def run(args):
-    from controller.layout import pages
+    from controller.report_type import type_text
     if args.lines is not None and args.lines < 1:
         raise ValueError(f"--lines must be at least 1, got {args.lines}")
-    text = _text(args)
-    try:
-        translation = translate(text, grade=args.grade or 1, table=args.table)
-    except UntranslatableError as err:
-        raise err.with_hint("the display shows only what the table translates") from None
-    if args.plot:
-        from controller.timeline_plot import check_plot_path
-        check_plot_path(args.plot)
-        if args.model == "slots":
-            raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
-    display = _display(args)
-    lines = pages(translation, display.cells_per_line)[:args.lines]
-    model = args.model if args.model != "auto" else (
-        "stepped" if len(lines) <= STEPPED_UP_TO or args.plot else "slots")
-    start = time.perf_counter()
-    results, recovery = [], None
-    for k, cells in enumerate(lines):
-        loss = args.power_loss_ms * 1e-3 if (k == 0 and args.power_loss_ms is not None) else None
-        results.append(display.show_cells(cells, model, power_loss_at=loss))
-        if loss is not None:
-            recovery = display.power_up(model)
-    wall = time.perf_counter() - start
-    from controller import report_type
-    if args.plot:
-        from controller.timeline_plot import plot_timeline
-        plot_timeline(results + ([recovery] if recovery else []), display, args.plot)
-    summary = report_type.summary(translation, lines, results, recovery, display, model, wall)
+    summary, report = type_text(_text(args), grade=args.grade or 1, table=args.table,
+                                lines=args.lines, model=args.model,
+                                power_loss_ms=args.power_loss_ms, config=args.config,
+                                surface=args.surface, plot=args.plot,
+                                progress=None if args.json else say)
     if args.json:
         print(json.dumps(summary, ensure_ascii=False))
     else:
-        print(report_type.text_report(summary, results, display))
+        print(report)
         if args.plot:
             print(f"timeline written to {args.plot}")
     return 0 if summary["all_correct"] else 1
-

@@ -1,4 +1,5 @@
-"""Human and JSON views of results, and their figures."""
+"""Views of one dot's ``Characterization`` (what ``braille-sim dot`` prints): the text report,
+the JSON summary with units in its keys, and a PNG of the curves (matplotlib, imported lazily)."""
 from pathlib import Path
 
 from dotfe.design import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN

@@ -2,7 +2,6 @@
 import json
 import sys
 
-from controller.translate import UntranslatableError, translate
 from controller.ueb_tables import UNKNOWN_PLACEHOLDER
 
 
@@ -31,6 +30,7 @@ def register(sub):
 
 
 def run(args) -> int:
+    from controller.translate import UntranslatableError, translate
     text = sys.stdin.read().rstrip("\n") if args.text == "-" else args.text
     try:
         result = translate(text, grade=args.grade or 1, table=args.table,

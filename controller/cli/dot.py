@@ -1,0 +1,61 @@
+"""``braille-sim dot``: characterize one dot by finite elements."""
+import json
+
+from controller.cli.common import add_config, number, positive_float, say
+
+
+def register(sub):
+    p = sub.add_parser("dot", help="characterize one dot by finite elements (fabrication, "
+                       "critical pressure, critical field, blocking force)")
+    add_config(p)
+    p.add_argument("--thickness-mm", type=positive_float("--thickness-mm"))
+    p.add_argument("--prestretch", type=positive_float("--prestretch"))
+    p.add_argument("--diameter-mm", type=positive_float("--diameter-mm"))
+    p.add_argument("--pressure-kPa", type=number, action="append", default=[], metavar="DP",
+                   help="also compute B_c (and F for DP > 0) at this pressure difference; repeatable")
+    p.add_argument("--sweep", type=int, default=0, metavar="N",
+                   help="sweep B_c over dP in (-P_cr, P_cr) and F over [0, P_cr) with N levels")
+    p.add_argument("--mesh-level", type=int, default=0, choices=range(0, 3),
+                   help="0: production mesh; each level halves the elements in both directions")
+    p.add_argument("--modes", type=int, default=8, metavar="N",
+                   help="check the ON state and the writing and suction paths against azimuthal "
+                        "Fourier modes n = 1..N (0: skip); default 8")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--save", metavar="FILE", help="save the full characterization (JSON)")
+    p.add_argument("--plot", metavar="DIR", help="write PNG figures of the curves into DIR")
+    p.set_defaults(run=run)
+    return p
+
+
+def _design(dot, args):
+    """The configured dot with the options' changes (mm on the command line, m inside)."""
+    import dataclasses
+    changes = {k: v * 1e-3 for k, v in (("thickness", args.thickness_mm),
+                                        ("diameter", args.diameter_mm)) if v is not None}
+    if args.prestretch is not None:
+        changes["prestretch"] = args.prestretch
+    return dataclasses.replace(dot, **changes)
+
+
+def run(args):
+    from dotfe import characterize
+    from dotfe.report import dot_report, dot_summary_json, plot_dot
+    from controller.config import load_config
+    cfg = load_config(args.config)
+    design = _design(cfg.dot, args)
+    mesh = cfg.mesh
+    for _ in range(args.mesh_level):
+        mesh = mesh.refined()
+    if args.sweep < 0 or args.sweep == 1:
+        raise ValueError("--sweep needs 0 (none) or at least 2 levels")
+    if args.modes < 0:
+        raise ValueError("--modes needs 0 (skip) or a number of modes")
+    result = characterize(design, cfg.material, mesh, pressures_kPa=args.pressure_kPa,
+                          sweep_levels=args.sweep, azimuthal_modes=args.modes,
+                          progress=None if args.json else say)
+    if args.save:
+        result.save(args.save)
+    if args.plot:
+        plot_dot(result, args.plot)
+    print(json.dumps(dot_summary_json(result)) if args.json else dot_report(result))
+    return 0 if result.converged else 1
