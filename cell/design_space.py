@@ -74,11 +74,18 @@ def _smallest_pressure(dot, ok):
     return None
 
 
-def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM):
+def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM, threshold="effective"):
+    """One design against the constraints, on its ``threshold``s: "effective" (the lower of
+    the axisymmetric fold and the first asymmetric onset) or "axisymmetric" (the folds)."""
     point = DesignPoint(record["thickness_mm"], record["prestretch"], record["diameter_mm"],
                         record["status"])
     if record["status"] != "done":
         point.reason = (record.get("failures") or ["not computed yet"])[0]
+        return point
+    if threshold == "effective" and "critical_field_on_to_off_asymmetric_mT" not in record:
+        point.status = "unchecked"
+        point.reason = ("no asymmetric onsets at every pressure level: `braille-sim surface "
+                        "stability FILE` adds them (or `design --threshold axisymmetric`)")
         return point
     point.wrinkled = record.get("wrinkled")
     point.critical_field_asymmetric_mT = record.get("critical_field_asymmetric_mT")
@@ -86,18 +93,19 @@ def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM):
     b_max = MAX_CRITICAL_FIELD_MT * 1e-3
     point.height_top_mm = round(dot.height * 1e3, 4)
     point.critical_pressure_kPa = round(dot.critical_pressure / 1e3, 2)
-    point.critical_field_mT = round(max(dot.critical_field(0.0, d)
+    point.critical_field_mT = round(max(dot.critical_field(0.0, d, threshold)
                                         for d in ("on_to_off", "off_to_on")) * 1e3, 1)
-    point.blocking_force_mN = round(dot.blocking_force(0.0) * 1e3, 2)
+    point.blocking_force_mN = round(dot.blocking_force(0.0, threshold) * 1e3, 2)
     meets = braille_constraints(point.height_top_mm, point.critical_field_mT,
                                 point.blocking_force_mN, height_range_mm)
     point.height_ok, point.force_ok, point.field_ok = (
         meets["height"], meets["blocking_force"], meets["critical_field"])
+    limit = dot.suction_threshold(threshold)        # beyond it the pressure alone snaps the dot
     point.write_pressure_kPa = _smallest_pressure(
-        dot, lambda p: max(dot.critical_field(-p, "on_to_off"),
-                           dot.critical_field(p, "off_to_on")) <= b_max)
+        dot, lambda p: p < limit and max(dot.critical_field(-p, "on_to_off", threshold),
+                                         dot.critical_field(p, "off_to_on", threshold)) <= b_max)
     point.read_pressure_kPa = _smallest_pressure(
-        dot, lambda p: dot.blocking_force(p) >= MIN_BLOCKING_FORCE_MN * 1e-3)
+        dot, lambda p: p < limit and dot.blocking_force(p, threshold) >= MIN_BLOCKING_FORCE_MN * 1e-3)
     return point
 
 
@@ -106,6 +114,7 @@ class DesignSpace:
     points: list
     surface_path: str
     height_range_mm: tuple = HEIGHT_RANGE_MM
+    threshold: str = "effective"
 
     def axis(self, name):
         return sorted({getattr(p, name) for p in self.points})
@@ -124,23 +133,24 @@ class DesignSpace:
             row.update(feasible=p.feasible, feasible_with_assist=p.feasible_with_assist,
                        assist_kPa=p.assist_kPa)
             rows.append(row)
-        return {"surface": self.surface_path, "constraints": {
+        return {"surface": self.surface_path, "threshold": self.threshold, "constraints": {
             "height_top_mm": list(self.height_range_mm), "min_blocking_force_mN": MIN_BLOCKING_FORCE_MN,
             "max_critical_field_mT": MAX_CRITICAL_FIELD_MT}, "designs": rows}
 
 
-def design_space(surface, height_range_mm=HEIGHT_RANGE_MM):
+def design_space(surface, height_range_mm=HEIGHT_RANGE_MM, threshold="effective"):
     """Every grid design assessed; ``height_range_mm`` may tighten the height spec (the paper's
-    Figure 3a applies h >= 0.48 mm, its model dot's height, where section 2 says 0.4 mm)."""
+    Figure 3a applies h >= 0.48 mm, its model dot's height, where section 2 says 0.4 mm);
+    ``threshold`` as for ``assess``."""
     lo, hi = height_range_mm
     if not 0 < lo < hi:
         raise ValueError(f"height range must satisfy 0 < min < max, got {lo:g} to {hi:g} mm")
-    points = [assess(surface, r, height_range_mm) for r in surface.records]
-    return DesignSpace(points, str(surface.path), tuple(height_range_mm))
+    points = [assess(surface, r, height_range_mm, threshold) for r in surface.records]
+    return DesignSpace(points, str(surface.path), tuple(height_range_mm), threshold)
 
 
 def _symbol(p):
-    if p.status == "missing":
+    if p.status in ("missing", "unchecked"):
         return "?"
     if p.status == "failed":
         return "x"
@@ -165,11 +175,14 @@ def design_report(space):
     lines = [f"design space from {space.surface_path}",
              f"constraints: height {space.height_range_mm[0]:g} to {space.height_range_mm[1]:g} mm (top "
              f"surface), F >= {MIN_BLOCKING_FORCE_MN:g} mN, B_c <= {MAX_CRITICAL_FIELD_MT:g} mT "
-             "both ways"]
+             f"both ways; thresholds {space.threshold}"
+             + (" (the lower of the axisymmetric fold and the first asymmetric onset)"
+                if space.threshold == "effective" else " (folds alone: upper bounds)")]
     for d in space.axis("diameter_mm"):
         pts = [p for p in space.points if np.isclose(p.diameter_mm, d)]
         lines += ["", f"D = {d:g} mm: # feasible at dP = 0, + feasible with pneumatic assist, "
-                  ". infeasible, w wrinkles, x FE failed or no bistable dot, ? not computed"]
+                  ". infeasible, w wrinkles, x FE failed or no bistable dot, ? not computed "
+                  "(or, for effective thresholds, no asymmetric onsets recorded)"]
         lines += _map(space, d, _symbol)
         lines += ["", "smallest |dP| (kPa) that makes each design work (suction to erase, "
                   "overpressure to set and read); 0 = works without; - = no |dP| < 0.9 P_cr does"]

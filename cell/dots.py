@@ -80,14 +80,19 @@ class DotArray:
     height: np.ndarray
     critical_pressure: np.ndarray
     fractions: np.ndarray               # dP / P_cr of the tables
-    field_on_to_off: np.ndarray         # (n, m) T
+    field_on_to_off: np.ndarray         # (n, m) T, effective: fold or asymmetric onset
     field_off_to_on: np.ndarray
-    blocking_force_table: np.ndarray    # (n, m) N, NaN at dP < 0
+    blocking_force_table: np.ndarray    # (n, m) N, NaN at dP < 0, effective
     swept_volume: np.ndarray            # m^3
     snap: SnapModel
+    critical_pressure_effective: np.ndarray = None   # Pa: the suction that snaps it alone
+    axisymmetric: dict = None           # the folds alone: "on_to_off", "off_to_on", "force"
 
     @classmethod
     def from_surface(cls, surface, thickness, prestretch, diameter, dynamics):
+        """The dots' thresholds from the surface: the effective ones (the lower of the
+        axisymmetric fold and the first asymmetric onset, at every pressure level) drive the
+        line; the folds alone are kept in ``axisymmetric`` for reports."""
         responses = []
         for t, lam in zip(thickness, prestretch):
             try:
@@ -95,16 +100,27 @@ class DotArray:
             except SurfaceRangeError as err:
                 raise ValueError(f"a dot of the line (t = {t * 1e3:.4f} mm, lambda = {lam:.4f})"
                                  f" is outside what the surface can answer: {err}") from None
+        lacking = [r.design for r in responses if not r.has_onsets]
+        if lacking:
+            raise ValueError(f"the response surface has no asymmetric onsets at every pressure "
+                             f"level for a dot of the line ({lacking[0][0]:.4f} mm, "
+                             f"{lacking[0][1]:.4f}): add them with `braille-sim surface "
+                             "stability FILE` (the line is judged on the effective thresholds)")
         return cls(
             thickness=np.asarray(thickness, float), prestretch=np.asarray(prestretch, float),
             diameter=float(diameter), height=np.array([r.height for r in responses]),
             critical_pressure=np.array([r.critical_pressure for r in responses]),
             fractions=responses[0].fractions,
-            field_on_to_off=np.array([r.field_tables["on_to_off"] for r in responses]),
-            field_off_to_on=np.array([r.field_tables["off_to_on"] for r in responses]),
-            blocking_force_table=np.array([r.force_table for r in responses]),
+            field_on_to_off=np.array([r.effective_field_tables["on_to_off"] for r in responses]),
+            field_off_to_on=np.array([r.effective_field_tables["off_to_on"] for r in responses]),
+            blocking_force_table=np.array([r.effective_force_table for r in responses]),
             swept_volume=np.array([r.swept_volume for r in responses]),
-            snap=SnapModel.from_responses(responses, dynamics.density, dynamics.damping_ratio))
+            snap=SnapModel.from_responses(responses, dynamics.density, dynamics.damping_ratio),
+            critical_pressure_effective=np.array([r.critical_pressure_effective
+                                                  for r in responses]),
+            axisymmetric={"on_to_off": np.array([r.field_tables["on_to_off"] for r in responses]),
+                          "off_to_on": np.array([r.field_tables["off_to_on"] for r in responses]),
+                          "force": np.array([r.force_table for r in responses])})
 
     @classmethod
     def scattered(cls, surface, design, n, scatter, dynamics):
@@ -117,15 +133,21 @@ class DotArray:
     def __len__(self):
         return len(self.thickness)
 
-    def critical_field(self, pressure, direction="on_to_off"):
-        """|B_c| (T) of every dot at chamber pressure dP (Pa); 0 where pressure alone snaps it."""
+    def critical_field(self, pressure, direction="on_to_off", threshold="effective"):
+        """|B_c| (T) of every dot at chamber pressure dP (Pa); 0 where pressure alone snaps it.
+        ``threshold``: "effective" (what the line runs on) or "axisymmetric" (the fold alone)."""
         s = pressure / self.critical_pressure
+        tables = {"on_to_off": self.field_on_to_off, "off_to_on": self.field_off_to_on}
+        if threshold == "axisymmetric":
+            tables = self.axisymmetric
+        elif threshold != "effective":
+            raise ValueError(f"threshold must be 'effective' or 'axisymmetric', got {threshold!r}")
         if direction == "on_to_off":
             xs = np.r_[-1.0, self.fractions]
-            table = np.c_[np.zeros(len(self)), self.field_on_to_off]
+            table = np.c_[np.zeros(len(self)), tables["on_to_off"]]
         elif direction == "off_to_on":
             xs = np.r_[self.fractions, 1.0]
-            table = np.c_[self.field_off_to_on, np.zeros(len(self))]
+            table = np.c_[tables["off_to_on"], np.zeros(len(self))]
         else:
             raise ValueError(f"direction must be 'on_to_off' or 'off_to_on', got {direction!r}")
         if np.any(s > xs[-1]) or np.any(s < xs[0]):
@@ -137,8 +159,10 @@ class DotArray:
             return out
         return _table_at(xs, table, s)
 
-    def blocking_force(self, pressure):
-        """F (N) of every ON dot at read pressure dP (Pa) in [0, 0.9 P_cr]."""
+    def blocking_force(self, pressure, threshold="effective"):
+        """F (N) of every ON dot at read pressure dP (Pa) in [0, 0.9 P_cr]: the force that
+        presses it flat or first tips it into an asymmetric mode ("effective"), or the fold
+        alone ("axisymmetric")."""
         s = pressure / self.critical_pressure
         keep = self.fractions >= 0
         xs = self.fractions[keep]
@@ -146,7 +170,9 @@ class DotArray:
         if np.any(s < xs[0]) or np.any(s > xs[-1]):
             raise ValueError(f"read pressure {kPa:g} kPa is outside [0, 0.9 P_cr] "
                              "of some dot of the line")
-        force = _table_at(xs, self.blocking_force_table[:, keep], s)
+        table = self.axisymmetric["force"] if threshold == "axisymmetric" else \
+            self.blocking_force_table
+        force = _table_at(xs, table[:, keep], s)
         if np.isnan(force).any():
             raise ValueError(f"blocking force at {kPa:g} kPa: the surface lacks it "
                              "for some dot of the line (a pressure level the FE could not do)")

@@ -205,7 +205,7 @@ class Line:
             r = results[self.chamber_of[d]]
             if id(r) not in gauges:                 # chambers with the same history share it
                 gauges[id(r)] = r.gauge
-            s = gauges[id(r)] / self.dots.critical_pressure[d]
+            s = gauges[id(r)] / self.dots.critical_pressure_effective[d]
             t_prev = 0.0
             for (t0, t1, group), (times, beta_p) in zip(followed[d], drives[d]):
                 on[d] = _pressure_snaps(d, r.t, s, on[d], t_prev, t0, snaps)

@@ -10,10 +10,15 @@ phase: the chamber at overpressure dP_s > 0, the coils of the dots to set fire u
   sign), against its own B_c; margin_unselected = 1 - max_i B_x,i / B_c,i;
 - the pressure alone must snap nothing: margin_pressure = 1 - |dP| / min_i P_cr,i.
 
+Every threshold is the dot's effective one, the lower of the axisymmetric fold and the first
+asymmetric onset on the same path (``dotfe.surface``); the margins against the folds alone are
+reported beside them, so a margin that the asymmetric onsets take is seen as such.
+
 These are static (quasi-static thresholds); ``cell.snap`` shows the dynamic side (a step field
 overshoots and snaps a dot at a little less than its static B_c, a short pulse fails). The
 write yield is the fraction of dots, over Monte Carlo lines drawn from the scatter, that switch
-when selected and hold when not in both phases. The read window is the range of read
+when selected and hold when not in both phases: statically, and time-stepped (a refresh played
+on each line by the line simulator, ``stepped_yield``; the device works only if every dot does). The read window is the range of read
 pressures where every ON dot's blocking force exceeds the finger's force and no OFF dot pops
 up (dP < P_cr). The best operating point maximizes the worst of the margins over the two
 pressures and the pulse amplitude (as a fraction of the full rail current).
@@ -27,6 +32,7 @@ from cell.dots import DotArray
 from cell.pneumatics import switching_times
 from cell.pulses import Pulse, pulse_field
 from cell.snap import rest_position, run_from_rest
+from cell.stepped_yield import stepped_write_yield
 
 PRESSURE_POINTS = 37
 AMPLITUDE_POINTS = 21
@@ -61,9 +67,14 @@ def worst_crosstalk(crosstalk, simultaneous):
     return np.sort(off, axis=1)[:, -k:].sum(axis=1)
 
 
-def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous):
-    """Margins of one phase at chamber pressure (Pa) and peak coil current (A)."""
-    b_c = dots.critical_field(pressure, direction)
+def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous,
+                  threshold="effective"):
+    """Margins of one phase at chamber pressure (Pa) and peak coil current (A), against the
+    dots' ``threshold``s: "effective" (the lower of the axisymmetric fold and the first
+    asymmetric onset) or "axisymmetric" (the folds alone, for comparison)."""
+    b_c = dots.critical_field(pressure, direction, threshold)
+    p_cr = dots.critical_pressure if threshold == "axisymmetric" else \
+        dots.critical_pressure_effective
     known = ~np.isnan(b_c)           # NaN: a pressure level the FE could not do, or beyond it
     own = np.abs(np.diag(crosstalk)) * current
     b_x = worst_crosstalk(crosstalk, simultaneous) * current
@@ -79,7 +90,7 @@ def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous):
         selected_field_mT=round(float(own.min()) * 1e3, 2),
         max_critical_field_mT=round(float(b_k.max()) * 1e3, 2), worst_crosstalk_ratio=ratio,
         selected=float(own.min() / b_k.max() - 1.0), unselected=1.0 - ratio,
-        pressure=float(1.0 - abs(pressure) / dots.critical_pressure.min()),
+        pressure=float(1.0 - abs(pressure) / p_cr.min()),
         worst_crosstalk_field_mT=b_x_mT)
 
 
@@ -96,7 +107,7 @@ def write_yield(lines, crosstalk, current, erase_pressure, set_pressure, simulta
             ok &= ~np.isnan(b_c)              # a dot whose threshold is unknown is not counted good
             b_c = np.nan_to_num(b_c, nan=np.inf)
             ok &= (own > b_c) & (b_x_unit * current < b_c)
-            ok &= np.abs(p) < dots.critical_pressure
+            ok &= np.abs(p) < dots.critical_pressure_effective
         good += int(ok.sum())
         total += len(dots)
     return good / total
@@ -104,8 +115,10 @@ def write_yield(lines, crosstalk, current, erase_pressure, set_pressure, simulta
 
 def read_pressures(dots):
     """The read pressures (Pa) the window is searched over: [0, 0.9 min P_cr], the surface's
-    range."""
-    return np.linspace(0.0, 0.9 * dots.critical_pressure.min(), READ_POINTS)
+    range, and below every dot's effective P_cr (an OFF dot pops up there)."""
+    top = min(0.9 * dots.critical_pressure.min(),
+              float(np.nextafter(dots.critical_pressure_effective.min(), 0)))
+    return np.linspace(0.0, top, READ_POINTS)
 
 
 def weakest_blocking_force(dots, pressures):
@@ -142,14 +155,23 @@ class Margins:
     min_pulse_width_us: float = None
     to_suction_ms: float = None         # chamber: read (overpressure) level -> suction
     to_overpressure_ms: float = None    # chamber: suction -> overpressure (set and read) level
-    min_critical_pressure_kPa: float = None   # the smallest P_cr of the line's dots
+    min_critical_pressure_kPa: float = None   # the smallest effective P_cr of the line's dots
+    # the same margins against the axisymmetric folds alone (an upper bound where an
+    # asymmetric onset comes first): how much the asymmetric onsets take
+    erase_axisymmetric: PhaseMargins = None
+    set_axisymmetric: PhaseMargins = None
+    min_critical_pressure_axisymmetric_kPa: float = None
+    # the yield time-stepped: a refresh played on each Monte Carlo line (``stepped_yield``)
+    write_yield_stepped: float = None
+    stepped_failures: list = None       # (line, dot, what went wrong), the first few
 
     @property
     def works(self):
         """Every dot's thresholds known and every static margin positive, and a read window."""
         known = self.erase.unknown == 0 and self.set.unknown == 0
         return (known and self.erase.worst > 0 and self.set.worst > 0
-                and self.read_window_kPa is not None)
+                and self.read_window_kPa is not None
+                and self.write_yield_stepped in (None, 1.0))
 
     def to_dict(self):
         d = asdict(self)
@@ -157,7 +179,7 @@ class Margins:
         return d
 
 
-def _binding(erase, set_, window):
+def _binding(erase, set_, window, stepped=None):
     for phase, m in (("erase", erase), ("set", set_)):
         if m.unknown:
             return (f"{phase}: {m.unknown} dots' thresholds are unknown at {m.pressure_kPa:g} kPa "
@@ -171,6 +193,10 @@ def _binding(erase, set_, window):
     name, value = min(names, key=lambda kv: kv[1])
     if window is None and value > 0:
         return "read: no pressure gives every ON dot the finger's force"
+    if value > 0 and stepped is not None and stepped[0] < 1.0:
+        line, dot, why = stepped[1][0]
+        return (f"write yield: {len(stepped[1])} dots fail in the time-stepped Monte Carlo "
+                f"refreshes (first: line {line + 1}, dot {dot + 1} {why})")
     return name
 
 
@@ -181,7 +207,7 @@ def _score(m):
 
 def best_operating_point(dots, crosstalk, full_current, simultaneous):
     """Erase and set pressures and the amplitude that maximize the worst static margin."""
-    pcr = dots.critical_pressure.min()
+    pcr = dots.critical_pressure_effective.min()
     pressures = np.linspace(0.0, 0.95, PRESSURE_POINTS) * pcr
     best = None
     for amplitude in np.linspace(0.05, 1.0, AMPLITUDE_POINTS):
@@ -233,10 +259,12 @@ def device_margins(line, config, monte_carlo_lines=20):
     chamber, limits = config.cell.chamber, config.coils.limits
     full = line.drive.voltage / line.drive.resistance
     k = line.crosstalk
-    erase = phase_margins(line.dots, k, full, chamber.vacuum_gauge_pressure, "on_to_off",
-                          limits.max_simultaneous_coils)
-    set_ = phase_margins(line.dots, k, full, chamber.supply_gauge_pressure, "off_to_on",
-                         limits.max_simultaneous_coils)
+    phases = {threshold: [phase_margins(line.dots, k, full, level, direction,
+                                        limits.max_simultaneous_coils, threshold)
+                          for level, direction in ((chamber.vacuum_gauge_pressure, "on_to_off"),
+                                                   (chamber.supply_gauge_pressure, "off_to_on"))]
+              for threshold in ("effective", "axisymmetric")}
+    erase, set_ = phases["effective"]
     scatter = config.cell.scatter
     lines = [DotArray.scattered(line.surface, config.dot, len(line.dots),
                                 dataclasses.replace(scatter, seed=scatter.seed + 1000 + m),
@@ -244,13 +272,17 @@ def device_margins(line, config, monte_carlo_lines=20):
              for m in range(monte_carlo_lines)]
     y = write_yield(lines, k, full, chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure,
                     limits.max_simultaneous_coils)
+    stepped = stepped_write_yield(line, lines, config)
     window = read_window(line.dots, config.cell.reading.finger_force)
     best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils)
     width = min_pulse_width(line.dots, line.drive, abs(k[0, 0]), chamber.vacuum_gauge_pressure)
     switching = switching_times(chamber)
     return Margins(erase, set_, 1.0, full, y,
                    None if window is None else tuple(round(p / 1e3, 2) for p in window),
-                   best, _binding(erase, set_, window),
+                   best, _binding(erase, set_, window, stepped),
                    None if width is None else round(width * 1e6, 2),
                    round(switching.to_suction * 1e3, 2), round(switching.to_overpressure * 1e3, 2),
-                   round(float(line.dots.critical_pressure.min()) / 1e3, 2))
+                   round(float(line.dots.critical_pressure_effective.min()) / 1e3, 2),
+                   *phases["axisymmetric"],
+                   round(float(line.dots.critical_pressure.min()) / 1e3, 2),
+                   stepped[0], stepped[1][:10])

@@ -93,7 +93,7 @@ def figure_read(line, margins, config, plt):
     ax.axhline(v["finger_force_mN"], color="k", ls="--", lw=1,
                label=f"finger {v['finger_force_mN']:g} mN")
     ax.axvline(v["min_critical_pressure_kPa"], color="tab:red", lw=1.5,
-               label=f"smallest P_cr {v['min_critical_pressure_kPa']:g} kPa (OFF dots pop up)")
+               label=f"smallest effective P_cr {v['min_critical_pressure_kPa']:g} kPa (OFF dots pop up)")
     if v["window_kPa"] is not None:
         ax.axvspan(*v["window_kPa"], color="tab:green", alpha=0.15,
                    label=f"read window {v['window_kPa'][0]:g} to {v['window_kPa'][1]:g} kPa")

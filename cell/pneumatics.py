@@ -39,7 +39,7 @@ class ChamberConfig:
     # reading and writing work across its thickness range (Fig. 4c). The read level is the
     # supply's +40 kPa (reading needs dP > 0), which also serves the OFF -> ON write.
     supply_gauge_pressure: float = field(default=40e3, metadata=unit("kPa"))
-    vacuum_gauge_pressure: float = field(default=-45e3, metadata=unit("kPa"))
+    vacuum_gauge_pressure: float = field(default=-40e3, metadata=unit("kPa"))
     supply_valve: ValveConfig = field(default_factory=ValveConfig)
     vacuum_valve: ValveConfig = field(default_factory=ValveConfig)
     vent_valve: ValveConfig = field(default_factory=ValveConfig)    # to atmosphere

@@ -11,8 +11,10 @@ the flat state needs no field), and b(2 - x) = -b(x) gives the OFF half. The dot
 with beta the drive toward OFF in units of B_c: the coil field (down is toward OFF) plus the
 pressure's equivalent field beta_p(dP) = 1 - B_c(dP) / B_c(0) on the ON side (suction pushes
 toward OFF) and its mirror on the OFF side. The linearization at x = 0 is the FE's lowest
-vibration mode, omega_0 (``dotfe.dynamics``), and every static threshold is the surface's: the
-fold of b sits at 1, and beta_p reaches 1 at dP = -P_cr. What it neglects: the mode shape
+vibration mode, omega_0 (``dotfe.dynamics``), and every static threshold is the surface's
+effective one: the fold of b sits at 1, B_c the lower of the axisymmetric fold and the first
+asymmetric onset (where the onset comes first the path is cut there, ``onset_path``), and
+beta_p reaches 1 at the effective dP = -P_cr. What it neglects: the mode shape
 changes along the path (one degree of freedom), the unstable branch beyond the computed path is
 a straight line, the equivalent field of the pressure is taken as independent of x, the air's
 inertia and squeeze film, and the damping ratio zeta is a parameter, not a computed number.
@@ -27,6 +29,27 @@ from dotfe.surface_file import REFERENCE_DENSITY
 STEPS_PER_PERIOD = 40        # explicit integration: 40 steps per natural period (error < 1e-3)
 SETTLE_PERIODS = 12          # after a pulse, dots are followed this many natural periods
 FLAT = 1.0                   # x of the flat state: x < FLAT is ON (the bump's well), above OFF
+
+
+def onset_path(x_path, b_path, ratio):
+    """The path a dot follows where an asymmetric mode goes unstable before the fold: the
+    axisymmetric path b(x) up to the point x_a where it first reaches ``ratio`` (the writing
+    onset over the fold, B_a / B_c), there the new fold, and in units of B_a (b / ratio), on the
+    same number of points. Past x_a the axisymmetric path is no longer the dot's equilibrium: a
+    mode that breaks the symmetry grows, and the dot snaps. ``complete_path`` then continues it
+    from x_a as it continues the unstable branch of a path whose fold is axisymmetric. The
+    static threshold of the model is therefore the onset, B_a, exactly; what this neglects is
+    the asymmetric route itself (its barrier and its inertia), which the one degree of freedom
+    cannot hold. ``ratio`` >= 1: the axisymmetric path as it is."""
+    if not ratio < 1.0:
+        return x_path, b_path
+    if not ratio > 0.0:
+        raise ValueError(f"onset ratio {ratio:g}: expected in (0, 1]")
+    k = int(np.argmax(b_path >= ratio))          # first point at or past the onset
+    w = (ratio - b_path[k - 1]) / (b_path[k] - b_path[k - 1])
+    x_a = x_path[k - 1] + w * (x_path[k] - x_path[k - 1])
+    x = np.linspace(x_path[0], x_a, len(x_path))
+    return x, np.interp(x, x_path[:k + 1], b_path[:k + 1]) / ratio
 
 
 def complete_path(x_path, b_path, points=24):
@@ -93,11 +116,20 @@ class SnapModel:
 
     @classmethod
     def from_responses(cls, responses, density, damping_ratio):
-        """From ``dotfe.surface.DotResponse`` objects (frequencies scaled to ``density``)."""
+        """From ``dotfe.surface.DotResponse`` objects (frequencies scaled to ``density``); each
+        path cut at its writing onset where that comes before the fold (``onset_path``), so
+        the path's fold is the effective B_c(0), the unit of the drive."""
         if any(r.path_travel is None or r.natural_frequency is None for r in responses):
             raise ValueError("the response surface has no field paths or natural frequencies "
                              "(made by an older braille-sim): rebuild it")
-        paths = [complete_path(r.path_travel, r.path_field) for r in responses]
+        ratios = [r.critical_field(0.0) / r.critical_field(0.0, threshold="axisymmetric")
+                  for r in responses]
+        unstable = [r.design for r, q in zip(responses, ratios) if not q > 0]
+        if unstable:
+            raise ValueError(f"a dot of design {unstable[0]} is unstable to an asymmetric mode "
+                             "at rest (its effective B_c at dP = 0 is 0): it has no snap dynamics")
+        paths = [complete_path(*onset_path(r.path_travel, r.path_field, q))
+                 for r, q in zip(responses, ratios)]
         if len({len(p[0]) for p in paths}) != 1:
             raise ValueError("field paths of unequal length")   # the surface blends to one length
         xs = np.array([p[0] for p in paths])

@@ -87,8 +87,11 @@ cell:
     temperature_K: 293.15
     atmosphere_pressure_kPa: 101.325
     supply_gauge_pressure_kPa: 40.0    # read and set level; [paper] section 3.3, |dP| >= 40 kPa
-    vacuum_gauge_pressure_kPa: -45.0   # erase level; [paper] section 3.3 (suction lowers B_c);
-                                       # -45 kPa keeps 15 % below the smallest scattered P_cr
+    vacuum_gauge_pressure_kPa: -40.0   # erase level; [paper] section 3.3 (suction lowers B_c);
+                                       # -40 kPa keeps 15 % below the smallest scattered
+                                       # effective P_cr (suction goes asymmetric, n = 1, at
+                                       # 55 kPa for the nominal dot, not at P_cr = 62 kPa; at
+                                       # -45 kPa suction alone erased 2 dots in 20 lines)
     supply_valve:               # ISO 6358 sonic conductance and critical ratio: design choice,
       conductance_dm3_per_s_bar: 0.08  # order of miniature 2/2 solenoid valves
       critical_ratio: 0.4

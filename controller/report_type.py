@@ -91,7 +91,8 @@ def _refresh_lines(r, full):
 def text_report(s, results, display):
     full = len(s["refreshes"]) <= 3
     out = [f"{s['table']}, {s['cells_per_line']}-cell line, {s['display_lines']} display "
-           f"line(s), {s['model']} model"]
+           f"line(s), {s['model']} model; dot thresholds effective (the lower of the "
+           "axisymmetric fold and the first asymmetric onset)"]
     for k, r in enumerate(s["refreshes"]):
         out.append(f"line {k + 1}: {r['braille']}")
         out += _refresh_lines(r, full)

@@ -86,6 +86,7 @@ class PathStability:
     """The writing path's check: the mode that goes unstable first, and at which load."""
     mode: int = None                 # None: no n >= 1 unstable before the axisymmetric fold
     load: float = None               # the load (T, Pa or N) where its eigenvalue crosses zero
+    unstable_at_start: tuple = ()    # modes already unstable at the path's first state
 
     @property
     def asymmetric(self):
@@ -156,11 +157,26 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
         if e_fold >= 0:
             continue
         e_start = ev(0, n)
-        if e_start < 0:
-            continue                    # unstable from the start: not an onset on this path
+        if e_start < 0:                 # unstable from the start: not an onset on this path
+            result.unstable_at_start += (n,)
+            continue
         value = _crossing(path, ev, n, 0, fold, e_start, e_fold)
         if first is None or abs(value) < abs(first[1]):
             first = (n, value)
     if first:
         result.mode, result.load = first
     return result
+
+
+def onset(ps, pressure_helps=True):
+    """The first non-axisymmetric onset along a checked path (a ``PathStability``), as the
+    surface records it: (mode, |load|) where a mode goes unstable before the fold, (0, None)
+    where none does. Where mode n is already unstable at the path's first state: (n, 0.0) if
+    the chamber pressure pushes the way the load does (``pressure_helps``: it has taken the dot
+    past its asymmetric threshold alone), else (n, None): the state the pressure holds is
+    itself unstable there, and what the load then does is not known from this check."""
+    if ps.unstable_at_start:
+        return ps.unstable_at_start[0], (0.0 if pressure_helps else None)
+    if ps.asymmetric:
+        return ps.mode, abs(ps.load)
+    return 0, None

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dotfe.asymmetric import on_state_frequencies, path_stability, wrinkled
+from dotfe.asymmetric import onset, on_state_frequencies, path_stability, wrinkled
 from dotfe.azimuthal import FourierModes
 from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
@@ -71,6 +71,10 @@ class Characterization:
     critical_pressure_asymmetric_kPa: float = None
     asymmetric_mode_reading: int = None
     blocking_force_asymmetric_mN: float = None
+    # every path checked, at every pressure level: {"path": "writing" (ON -> OFF) | "suction" |
+    # "reading", "pressure_kPa", "mode" (0: none before the fold), "load" (mT, kPa or mN; 0
+    # where the mode is unstable from the path's start; None where mode is 0)}
+    asymmetric_onsets: list = field(default_factory=list)
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
     retried: list = field(default_factory=list)   # steps that failed once and passed carefully
@@ -197,34 +201,56 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         levels += list(np.round(np.linspace(-0.9, 0.9, sweep_levels) * pcr, 3))
     if res.critical_pressure_kPa:
         levels += [pressure_level(s, res.critical_pressure_kPa) for s in sweep_fractions]
-    _pressure_levels(run, fab, res, sorted(set(levels)))
+    check = _no_check
     if azimuthal_modes:
-        _azimuthal(run, fab, res, range(1, azimuthal_modes + 1), field_snap, pressure_snap,
-                   reading)
+        check = _azimuthal(run, fab, res, range(1, azimuthal_modes + 1), field_snap,
+                           pressure_snap, reading)
+    _pressure_levels(run, fab, res, sorted(set(levels)), check)
     return res
 
 
+def _no_check(path, snap, pressure_kPa):
+    pass
+
+
+# the paths checked for asymmetric onsets: (load kind, unit factor from SI, digits, the
+# dP = 0 result's mode and value attributes)
+_PATHS = {"writing": ("field", 1e3, 4, "asymmetric_mode_writing", "critical_field_asymmetric_mT"),
+          "suction": ("pressure", 1e-3, 5, "asymmetric_mode_pressure",
+                      "critical_pressure_asymmetric_kPa"),
+          "reading": ("force", 1e3, 4, "asymmetric_mode_reading", "blocking_force_asymmetric_mN")}
+
+
 def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
+    """The ON state's modes and the dP = 0 paths' onsets; returns check(path, snap, dP_kPa),
+    which records the onset along one more path in ``res.asymmetric_onsets``."""
     res.azimuthal_modes = len(modes)
     fm = FourierModes(fab.model)
     freqs = run("azimuthal modes of the ON state", on_state_frequencies, fm, fab.u_on, modes)
     if freqs is not None:
         res.azimuthal_frequency_on_Hz = freqs
         res.wrinkled = wrinkled(freqs)
-    paths = (("writing", field_snap, "field", "asymmetric_mode_writing",
-              "critical_field_asymmetric_mT", 1e3, 4),
-             ("suction", pressure_snap, "pressure", "asymmetric_mode_pressure",
-              "critical_pressure_asymmetric_kPa", 1e-3, 5),
-             ("reading", reading, "force", "asymmetric_mode_reading",
-              "blocking_force_asymmetric_mN", 1e3, 4))
-    for name, snap, load, mode_key, value_key, to_unit, digits in paths:
-        if snap is None:
-            continue
-        ps = run(f"azimuthal modes along the {name} path", path_stability, fab, snap, load,
-                 0.0, tuple(modes), fm)
-        if ps is not None and ps.asymmetric:
+
+    def check(path, snap, pressure_kPa):
+        load, to_unit, digits, mode_key, value_key = _PATHS[path]
+        where = "" if pressure_kPa == 0 else f" at {pressure_kPa:g} kPa"
+        ps = run(f"azimuthal modes along the {path} path{where}", path_stability, fab, snap,
+                 load, pressure_kPa * 1e3, tuple(modes), fm)
+        if ps is None:
+            return
+        # suction helps ON -> OFF; overpressure resists it (and helps hold a reading finger)
+        mode, value = onset(ps, pressure_helps=not (path == "writing" and pressure_kPa > 0))
+        res.asymmetric_onsets.append({"path": path, "pressure_kPa": pressure_kPa, "mode": mode,
+                                      "load": None if value is None else round(value * to_unit,
+                                                                               digits)})
+        if pressure_kPa == 0 and ps.asymmetric:     # the dP = 0 summary, as before the levels
             setattr(res, mode_key, ps.mode)
             setattr(res, value_key, round(abs(ps.load) * to_unit, digits))
+
+    for path, snap in (("writing", field_snap), ("suction", pressure_snap), ("reading", reading)):
+        if snap is not None:
+            check(path, snap, 0.0)
+    return check
 
 
 def pressure_level(fraction, critical_pressure_kPa):
@@ -232,7 +258,7 @@ def pressure_level(fraction, critical_pressure_kPa):
     return round(float(fraction) * critical_pressure_kPa, 3)
 
 
-def _pressure_levels(run, fab, res, levels_kPa):
+def _pressure_levels(run, fab, res, levels_kPa, check=_no_check):
     for p in levels_kPa:
         if p == 0.0:
             continue
@@ -246,9 +272,11 @@ def _pressure_levels(run, fab, res, levels_kPa):
         if snap is not None:
             res.field_sweep_pressure_kPa.append(p)
             res.field_sweep_critical_field_mT.append(round(snap.critical_load * 1e3, 4))
+            check("writing", snap, p)
         if p > 0:
             ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3,
                       careful=CAREFUL_TRACE)
             if ind is not None:
                 res.force_sweep_pressure_kPa.append(p)
                 res.force_sweep_blocking_force_mN.append(round(ind.blocking_force * 1e3, 4))
+                check("reading", ind, p)

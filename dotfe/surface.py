@@ -120,6 +120,7 @@ class ResponseSurface:
             lines += [f"    {r['thickness_mm']:g}, {r['prestretch']:g}: "
                       f"{(r.get('failures') or ['?'])[0][:110]}" for r in failed]
         lines += _stability_lines(self.records)
+        lines += _onset_lines(self.records)
         lines += [f"  note: {n}" for n in s["notes"]]
         return "\n".join(lines)
 
@@ -139,6 +140,37 @@ def _stability_lines(records):
         lines += [f"    {name(r)}: {r['critical_field_on_to_off_mT'][len(r['critical_field_on_to_off_mT']) // 2]:.1f}"
                   f" -> {r['critical_field_asymmetric_mT']:.1f}, n = {r['asymmetric_mode_writing']}"
                   for r in asym]
+    return lines
+
+
+def _onset_lines(records):
+    """The effective thresholds of the designs whose onsets at every level are recorded."""
+    done = [r for r in records if r["status"] == "done"]
+    have = [r for r in done if "critical_field_on_to_off_asymmetric_mT" in r]
+    if not done:
+        return []
+    lines = [f"  asymmetric onsets at every pressure level: {len(have)} of {len(done)} done designs"
+             + ("" if len(have) == len(done) else
+                " (the rest are refused where effective thresholds are asked for; `braille-sim "
+                "surface stability FILE` adds them)")]
+    if have:
+        lines.append("  effective thresholds (t mm, lambda: P_cr -> effective; B_c ON->OFF and F "
+                     "per level, * where an asymmetric onset binds, ? not computed):")
+    for r in have:
+        def level(axi, mode, onset):
+            if mode is None or axi is None or (mode and onset is None):
+                return "?"
+            return f"{axi:.0f}" if mode == 0 else f"{min(axi, onset):.0f}*"
+        b = [level(*v) for v in zip(r["critical_field_on_to_off_mT"], r["asymmetric_mode_on_to_off"],
+                                    r["critical_field_on_to_off_asymmetric_mT"])]
+        f = [level(*v) for s, *v in zip(r["blocking_force_mN"], r["blocking_force_mN"],
+                                        r["asymmetric_mode_reading"],
+                                        r["blocking_force_asymmetric_mN"]) if s is not None]
+        pcr, mode = r["critical_pressure_kPa"], r["asymmetric_mode_pressure"]
+        eff = "?" if mode is None else f"{pcr:.1f}" if mode == 0 else \
+            f"{min(pcr, r['critical_pressure_asymmetric_kPa']):.1f}* (n = {mode})"
+        lines.append(f"    {r['thickness_mm']:g}, {r['prestretch']:g}: P_cr {pcr:.1f} -> {eff} kPa; "
+                     f"B_c {', '.join(b)} mT; F {', '.join(f)} mN")
     return lines
 
 
@@ -174,6 +206,15 @@ class DotResponse:
     natural_frequency: float = None  # Hz at the reference density (1000 kg/m^3)
     path_travel: np.ndarray = None  # ON -> OFF equilibrium path at dP = 0: pole travel / h_mid
     path_field: np.ndarray = None   # ... and the field holding it there / B_c(dP = 0)
+    # the effective thresholds: the lower of the axisymmetric fold and the first asymmetric
+    # onset (None: the surface has no onsets at every level; NaN where a check failed)
+    effective_field_tables: dict = None      # direction -> T
+    effective_force_table: np.ndarray = None  # N (NaN at dP < 0)
+    critical_pressure_effective: float = None  # Pa, the suction that snaps the bump alone
+
+    @property
+    def has_onsets(self):
+        return self.effective_field_tables is not None
 
     @classmethod
     def blend(cls, corners, fractions, design):
@@ -194,29 +235,61 @@ class DotResponse:
                    field_tables={d: mix(lambda r: _array(r[f"critical_field_{d}_mT"])) * 1e-3
                                  for d in DIRECTIONS},
                    force_table=mix(lambda r: _array(r["blocking_force_mN"])) * 1e-3,
-                   indentation_travel=travel, indentation_force=force)
+                   indentation_travel=travel, indentation_force=force,
+                   **_effective(corners, mix))
 
     def _fraction(self, pressure):
         return float(pressure) / self.critical_pressure
 
-    def critical_field(self, pressure=0.0, direction="on_to_off"):
+    def _effective(self, what):
+        if not self.has_onsets:
+            raise SurfaceRangeError(
+                f"{what} of {self.design}: the surface has no asymmetric onsets at every "
+                "pressure level (made before they were recorded); add them with "
+                "`braille-sim surface stability FILE`, or ask for the axisymmetric threshold")
+
+    def critical_field(self, pressure=0.0, direction="on_to_off", threshold="effective"):
         """|B_c| (T) that snaps the dot in ``direction`` at chamber pressure difference dP (Pa);
-        0 where the pressure alone snaps it."""
+        0 where the pressure alone snaps it. ``threshold``: "effective" (the lower of the
+        axisymmetric fold and the first asymmetric onset: what the device is judged on) or
+        "axisymmetric" (the fold alone, an upper bound where an onset comes first)."""
+        _check_threshold(threshold)
         # +1 ON -> OFF, -1 OFF -> ON: the mirror dP -> -dP (the pressure that helps this snap)
         sign = on_to_off_pressure(direction, 1.0)
         s = self._fraction(pressure)
         if sign * s <= -1.0:
             return 0.0
-        xs, ys = self.fractions, self.field_tables[direction]
+        if threshold == "effective":
+            self._effective("critical field")
+        tables = self.field_tables if threshold == "axisymmetric" else self.effective_field_tables
+        xs, ys = self.fractions, tables[direction]
         end = -sign                                          # B_c = 0 at dP = -/+ P_cr
         xs, ys = (np.r_[end, xs], np.r_[0.0, ys]) if sign > 0 else (np.r_[xs, end], np.r_[ys, 0.0])
         return self._lookup(xs, ys, s, "critical field")
 
-    def blocking_force(self, pressure=0.0):
-        """F (N) that presses the ON dot flat at read pressure dP (Pa), dP in [0, 0.9 P_cr]."""
+    def blocking_force(self, pressure=0.0, threshold="effective"):
+        """F (N) that presses the ON dot flat, or first tips it into an asymmetric mode
+        (``threshold`` as for ``critical_field``), at read pressure dP (Pa) in [0, 0.9 P_cr]."""
+        _check_threshold(threshold)
+        if threshold == "effective":
+            self._effective("blocking force")
+        table = self.force_table if threshold == "axisymmetric" else self.effective_force_table
         s = self._fraction(pressure)
         keep = self.fractions >= 0
-        return self._lookup(self.fractions[keep], self.force_table[keep], s, "blocking force")
+        return self._lookup(self.fractions[keep], table[keep], s, "blocking force")
+
+    def suction_threshold(self, threshold="effective"):
+        """The suction (Pa, positive) that snaps the bump alone: P_cr, or the asymmetric onset
+        where it comes first."""
+        _check_threshold(threshold)
+        if threshold == "axisymmetric":
+            return self.critical_pressure
+        self._effective("critical pressure")
+        return self.critical_pressure_effective
+
+    def binding(self, effective, axisymmetric):
+        """Which threshold binds: "asymmetric" where the effective value lies below the fold."""
+        return "asymmetric" if effective < axisymmetric * (1 - 1e-9) else "axisymmetric"
 
     def _lookup(self, xs, ys, s, what):
         if not xs[0] - 1e-9 <= s <= xs[-1] + 1e-9:
@@ -233,6 +306,49 @@ class DotResponse:
             raise SurfaceRangeError(f"{what} at dP/P_cr = {s:.2f}: the FE did not compute it "
                                     f"for a design next to {self.design}")
         return float(value)
+
+
+THRESHOLDS = ("effective", "axisymmetric")
+
+
+def _check_threshold(threshold):
+    if threshold not in THRESHOLDS:
+        raise ValueError(f"threshold must be one of {THRESHOLDS}, got {threshold!r}")
+
+
+def _lower(axisymmetric, modes, onsets):
+    """Per level: the fold where no onset came first (mode 0), the onset where one did, NaN
+    where the check was not made (mode None)."""
+    out = []
+    for value, mode, load in zip(axisymmetric, modes, onsets):
+        if mode is None or value is None or (mode and load is None):
+            out.append(None)            # not computed, or the state itself unstable there
+        else:
+            out.append(value if mode == 0 else min(value, load))
+    return _array(out)
+
+
+def _effective(corners, mix):
+    """The blended effective thresholds of the corners (each corner's lower of fold and onset,
+    then blended), or {} where a corner has no onsets at every level."""
+    if not all("critical_field_on_to_off_asymmetric_mT" in r for _, r in corners):
+        return {}
+
+    def suction(r):
+        mode = r["asymmetric_mode_pressure"]
+        if mode is None:
+            return np.nan
+        pcr = r["critical_pressure_kPa"]
+        return pcr if mode == 0 else min(pcr, r["critical_pressure_asymmetric_kPa"])
+    return dict(
+        effective_field_tables={d: mix(lambda r: _lower(r[f"critical_field_{d}_mT"],
+                                                        r[f"asymmetric_mode_{d}"],
+                                                        r[f"critical_field_{d}_asymmetric_mT"]))
+                                * 1e-3 for d in DIRECTIONS},
+        effective_force_table=mix(lambda r: _lower(r["blocking_force_mN"],
+                                                   r["asymmetric_mode_reading"],
+                                                   r["blocking_force_asymmetric_mN"])) * 1e-3,
+        critical_pressure_effective=mix(suction) * 1e3)
 
 
 def _blend_field_path(corners):

@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from dotfe.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key,
+from dotfe.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key, mirror_levels,
                                missing_record, read_surface, write_surface)
 from dotfe.units import section_to_mapping
 from dotfe.characterize import characterize, pressure_level
-from dotfe.design import DotDesign, on_to_off_pressure
+from dotfe.design import DotDesign
 from dotfe.engine import Engine
 from dotfe import surface_stability as stability
 
@@ -36,6 +36,7 @@ NOTES = [
     "scales as sqrt(1000 kg/m^3 / rho)",
     "swept_volume_mm3: the volume under the bottom face, ON minus OFF: the air a snap moves",
     stability.NOTE,
+    stability.ONSET_NOTE,
 ]
 
 
@@ -72,6 +73,7 @@ def design_record(point, material, mesh, fractions):
                   field_path_pole_mm=res.field_path_pole_mm)
     record.update(_pressure_arrays(res, fractions))
     record.update(stability.from_characterization(res))
+    record.update(stability.onset_keys(res, fractions))
     if res.retried:
         record["retried"] = list(res.retried)      # steps that passed on a careful second try
     return record
@@ -92,7 +94,7 @@ def _pressure_arrays(res, fractions):
     b_down = at(res.field_sweep_pressure_kPa, res.field_sweep_critical_field_mT,
                 res.critical_field_mT)
     b_up = [res.critical_field_off_to_on_mT if s == 0 else b_down[j]
-            for s, j in zip(fractions, _mirror_levels(fractions))]
+            for s, j in zip(fractions, mirror_levels(fractions))]
     force = at(res.force_sweep_pressure_kPa, res.force_sweep_blocking_force_mN,
                res.blocking_force_mN)
     force = [f if s >= 0 else None for s, f in zip(fractions, force)]
@@ -100,14 +102,6 @@ def _pressure_arrays(res, fractions):
                                             res.height_sweep_top_mm, res.height_top_mm),
             "critical_field_on_to_off_mT": b_down, "critical_field_off_to_on_mT": b_up,
             "blocking_force_mN": force}
-
-
-def _mirror_levels(fractions):
-    """For each pressure level, the index of the level whose ON -> OFF snap an OFF -> ON snap
-    at it mirrors (``design.on_to_off_pressure``): the nearest, as the levels are symmetric
-    to their rounding (1e-6)."""
-    s = np.asarray(fractions)
-    return [int(np.argmin(np.abs(s - on_to_off_pressure("off_to_on", x)))) for x in fractions]
 
 
 def build_command(grid, config_path=None):

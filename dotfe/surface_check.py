@@ -2,7 +2,8 @@
 
 For each design the fresh run (same material, mesh and pressure fractions as the surface) is
 compared with ``ResponseSurface.dot`` at equal dP: h, P_cr, B_c both ways at every level, F at
-every level >= 0. Errors are relative to the fresh value; B_c values under 20 mT (near -P_cr,
+every level >= 0, on the axisymmetric folds (the onsets are not compared yet). Errors are
+relative to the fresh value; B_c values under 20 mT (near -P_cr,
 where B_c -> 0) are compared as an absolute error over 20 mT instead. A level of the fresh run
 that falls outside the interpolated design's tables (its P_cr differs a little) is skipped.
 """
@@ -63,11 +64,11 @@ def compare(surface, record):
         for direction in DIRECTIONS:
             fresh = record[f"critical_field_{direction}_mT"][k]
             if fresh is not None:
-                _append(fields, lambda: dot.critical_field(s * pcr, direction) * 1e3, fresh,
-                        SMALL_FIELD_MT)
+                _append(fields, lambda: dot.critical_field(s * pcr, direction, "axisymmetric")
+                        * 1e3, fresh, SMALL_FIELD_MT)
         fresh = record["blocking_force_mN"][k]
         if fresh is not None and s >= 0:
-            _append(forces, lambda: dot.blocking_force(s * pcr) * 1e3, fresh)
+            _append(forces, lambda: dot.blocking_force(s * pcr, "axisymmetric") * 1e3, fresh)
     err["critical_field"] = float(max(fields)) if fields else np.nan
     err["blocking_force"] = float(max(forces)) if forces else np.nan
     return err

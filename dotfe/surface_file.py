@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from dotfe.design import on_to_off_pressure
+
 SCHEMA = "braille-sim/response-surface/1"
 REFERENCE_DENSITY = 1000.0   # kg/m^3: natural_frequency_Hz is stored at this density
 STATUSES = ("done", "failed", "missing")
@@ -37,6 +39,12 @@ UNITS = {
     "pole_stretch_min_on": "1", "pole_stretch_min_writing": "1",
     "swept_volume_mm3": "mm^3", "natural_frequency_Hz": "Hz (at a density of 1000 kg/m^3)",
     "field_path_field_mT": "mT", "field_path_pole_mm": "mm",
+    "critical_pressure_asymmetric_kPa": "kPa",
+    "critical_field_on_to_off_asymmetric_mT": "mT", "critical_field_off_to_on_asymmetric_mT": "mT",
+    "blocking_force_asymmetric_mN": "mN",
+    "asymmetric_mode_pressure": "1 (azimuthal mode n; 0: none before the fold)",
+    "asymmetric_mode_on_to_off": "1", "asymmetric_mode_off_to_on": "1",
+    "asymmetric_mode_reading": "1",
 }
 
 
@@ -93,6 +101,14 @@ class SurfaceGrid:
     def from_dict(cls, d):
         return cls(tuple(d["thickness_mm"]), tuple(d["prestretch"]), tuple(d["diameter_mm"]),
                    int(d["pressure_levels"]))
+
+
+def mirror_levels(fractions):
+    """For each pressure level, the index of the level whose ON -> OFF snap an OFF -> ON snap
+    at it mirrors (``dotfe.design.on_to_off_pressure``): the nearest, as the levels are
+    symmetric to their rounding (1e-6)."""
+    s = np.asarray(fractions)
+    return [int(np.argmin(np.abs(s - on_to_off_pressure("off_to_on", x)))) for x in fractions]
 
 
 def design_key(thickness_mm, prestretch, diameter_mm):

@@ -48,15 +48,20 @@ def surface_grid(grid_file=None, **values):
 
 def add_stability_to_file(path, workers=1, progress=None):
     """Add the azimuthal-mode stability to the designs of surface file ``path`` that lack it,
-    with the material and mesh the file was built with. Returns the number of designs checked."""
-    from dotfe.design import Material, MeshSpec
+    with the material and mesh the file was built with: the ON state's modes and the dP = 0
+    writing onset, then the asymmetric onsets along every path at every pressure level
+    (designs nearest the shipped dot first). Returns the number of designs checked."""
+    from dotfe.design import DotDesign, Material, MeshSpec
     from dotfe.surface_file import read_surface
-    from dotfe.surface_stability import add_stability
+    from dotfe.surface_stability import add_onsets, add_stability
     from dotfe.units import section_from_mapping
     payload = read_surface(path)
     material = section_from_mapping(Material, payload["material"])
     mesh = section_from_mapping(MeshSpec, payload["mesh"])
-    return add_stability(path, material, mesh, workers, progress)
+    count = add_stability(path, material, mesh, workers, progress)
+    shipped = DotDesign()
+    return count + add_onsets(path, material, mesh, workers, progress,
+                              near=(shipped.thickness * 1e3, shipped.prestretch))
 
 
 def check_points(surface, points, min_thickness_mm=0.0):

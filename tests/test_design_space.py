@@ -12,12 +12,29 @@ def space(small_surface):
     return design_space(small_surface)
 
 
+def _effective(rec, key, level):
+    """The record's effective threshold at a level, by hand: the fold, or the asymmetric onset
+    where one comes first."""
+    quantity = {"on_to_off": "critical_field_on_to_off", "off_to_on": "critical_field_off_to_on",
+                "reading": "blocking_force"}[key]
+    unit = "mN" if key == "reading" else "mT"
+    fold = rec[f"{quantity}_{unit}"][level]
+    mode = rec[f"asymmetric_mode_{key}"][level]
+    return fold if mode == 0 else min(fold, rec[f"{quantity}_asymmetric_{unit}"][level])
+
+
 def test_constraints_follow_the_surface_values(space, small_surface):
-    for p in space.points:
+    """At dP = 0 (level 2 of 5), on the effective thresholds, and on the folds alone."""
+    folds = design_space(small_surface, threshold="axisymmetric")
+    for p, q in zip(space.points, folds.points):
         rec = small_surface.record(p.thickness_mm, p.prestretch)
-        assert p.force_ok == (rec["blocking_force_mN"][2] >= MIN_BLOCKING_FORCE_MN)
-        field = max(rec["critical_field_on_to_off_mT"][2], rec["critical_field_off_to_on_mT"][2])
+        assert p.force_ok == (_effective(rec, "reading", 2) >= MIN_BLOCKING_FORCE_MN)
+        field = max(_effective(rec, "on_to_off", 2), _effective(rec, "off_to_on", 2))
         assert p.field_ok == (field <= MAX_CRITICAL_FIELD_MT)
+        fold = max(rec["critical_field_on_to_off_mT"][2], rec["critical_field_off_to_on_mT"][2])
+        assert q.field_ok == (fold <= MAX_CRITICAL_FIELD_MT)
+    assert any(p.critical_field_mT < q.critical_field_mT   # onsets bind somewhere at dP = 0
+               for p, q in zip(space.points, folds.points))
 
 
 def test_smallest_assist_works_and_a_smaller_one_does_not(space, small_surface):
@@ -48,12 +65,16 @@ def test_the_assist_meets_its_constraints_and_a_step_less_does_not(space, small_
     b_max, f_min = MAX_CRITICAL_FIELD_MT * 1e-3, MIN_BLOCKING_FORCE_MN * 1e-3
 
     def write_field(dot, p):
-        return max(dot.critical_field(-p, "on_to_off"), dot.critical_field(p, "off_to_on"))
+        return max(dot.critical_field(-p, "on_to_off", threshold),
+                   dot.critical_field(p, "off_to_on", threshold))
 
     shipped = ResponseSurface.load()
     checked = {"write": 0, "read": 0}
-    for surface, p in ([(small_surface, p) for p in space.points]
-                       + [(shipped, p) for p in design_space(shipped).points]):
+    # the shipped surface on the folds alone: its onsets at every level are not all recorded
+    for surface, threshold, p in (
+            [(small_surface, "effective", p) for p in space.points]
+            + [(shipped, "axisymmetric", p)
+               for p in design_space(shipped, threshold="axisymmetric").points]):
         if p.assist_kPa is None:
             continue
         assert p.assist_kPa == max(p.write_pressure_kPa, p.read_pressure_kPa)
@@ -65,9 +86,9 @@ def test_the_assist_meets_its_constraints_and_a_step_less_does_not(space, small_
         assert max(p.write_pressure_kPa, p.read_pressure_kPa) * 1e3 <= top + 5.0 + 1e-9
         w, r = (min(x * 1e3, top) for x in (p.write_pressure_kPa, p.read_pressure_kPa))
         assert write_field(dot, w) <= b_max + 1e-6
-        assert dot.blocking_force(r) >= f_min - 1e-6
+        assert dot.blocking_force(r, threshold) >= f_min - 1e-6
         for name, level, fails in (("write", w, lambda q: write_field(dot, q) > b_max),
-                                   ("read", r, lambda q: dot.blocking_force(q) < f_min)):
+                                   ("read", r, lambda q: dot.blocking_force(q, threshold) < f_min)):
             if level < step / 2:
                 continue
             try:

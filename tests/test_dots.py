@@ -28,7 +28,7 @@ def test_scatter_is_reproducible_with_a_seed(small_surface):
 def test_without_scatter_every_dot_is_the_surface_design(small_surface):
     line = DotArray.scattered(small_surface, DESIGN, 3, ScatterConfig(0.0, 0.0), DynamicsConfig())
     dot = small_surface.dot(0.25, 0.16)
-    for p in (-0.5, -0.2, 0.0, 0.3):
+    for p in (-0.4, -0.2, 0.0, 0.3):   # inside the levels every corner's onsets know
         dp = p * dot.critical_pressure
         assert line.critical_field(dp) == pytest.approx([dot.critical_field(dp)] * 3, rel=1e-12)
         assert line.critical_field(dp, "off_to_on") == pytest.approx(
@@ -39,16 +39,19 @@ def test_without_scatter_every_dot_is_the_surface_design(small_surface):
 def test_pressure_alone_snaps_at_each_dots_own_critical_pressure(small_surface):
     """The rule (``pressure_snaps``, which the line's quasi-static search applies): ON dots snap
     at dP <= -P_cr, OFF dots at dP >= P_cr, and a pressure of the other sign only presses a dot
-    into its well. Through the line: a chamber sucked toward a level between the weakest and
-    the strongest dot's -P_cr snaps exactly the dots whose own P_cr lies below that level, each
-    when its chamber passes its -P_cr (within 2 %: the snaps are found on a 0.1 ms grid)."""
+    into its well. P_cr is the effective one: on the test surface suction goes asymmetric
+    before the axisymmetric fold, and the line snaps at the onset. Through the line: a chamber
+    sucked toward a level between the weakest and the strongest dot's -P_cr snaps exactly the
+    dots whose own P_cr lies below that level, each when its chamber passes its -P_cr (within
+    2 %: the snaps are found on a 0.1 ms grid)."""
     dots = _line(small_surface, 3)
-    pcr = dots.critical_pressure
+    pcr = dots.critical_pressure_effective      # the lower of the fold and the asymmetric onset
     on, off = np.ones(len(dots), bool), np.zeros(len(dots), bool)
     assert not pressure_snaps(np.full(len(dots), -0.99), on).any()
     assert pressure_snaps(np.full(len(dots), -1.0), on).all()
     assert not pressure_snaps(0.99, off).any() and pressure_snaps(1.0, off).all()
     assert not pressure_snaps(1.5, on).any() and not pressure_snaps(-1.5, off).any()
+    assert (pcr < 0.99 * dots.critical_pressure).any()       # onsets bind, on this surface
     mid = float(np.median(pcr))
     line = Line(dots, 0.1 * np.eye(len(dots)), DRIVE, ChamberConfig(vacuum_gauge_pressure=-mid))
     run = line.simulate([], [(0.0, "vacuum", True)], 1.0, on)

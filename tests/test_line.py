@@ -76,7 +76,9 @@ def test_a_finger_erases_a_dot_whose_blocking_force_is_too_low(dots):
 
 
 def test_suction_beyond_the_critical_pressure_snaps_every_on_dot(dots):
-    pcr = dots.critical_pressure[0]
+    """At the effective P_cr: on the test surface suction goes asymmetric first."""
+    pcr = dots.critical_pressure_effective[0]
+    assert pcr < 0.99 * dots.critical_pressure[0]
     deep = dataclasses.replace(ChamberConfig(), vacuum_gauge_pressure=-1.2 * pcr)
     shallow = dataclasses.replace(ChamberConfig(), vacuum_gauge_pressure=-0.8 * pcr)
     valves = [(0.0, "vacuum", True)]
@@ -134,35 +136,40 @@ def test_snaps_in_a_closed_chamber_follow_the_polytrope(dots, n):
 
 @pytest.fixture(scope="module")
 def two_levels(small_surface):
-    """Dots 0-2 with P_cr 64.6 kPa (lambda 0.15), dots 3-5 with 80.2 kPa (lambda 0.16)."""
+    """Dots 0-2 of lambda 0.15, dots 3-5 of lambda 0.16 (t = 0.25 mm): two effective P_cr
+    about 8 kPa apart on the test surface."""
     return DotArray.from_surface(small_surface, [0.25e-3] * 6, [0.15] * 3 + [0.16] * 3,
                                  1.45e-3, DynamicsConfig())
 
 
 def test_the_feedback_changes_which_dots_snap_and_is_iterated(two_levels):
     """A 30 mm^3 chamber fills toward +90 kPa (its valve scaled to keep the line chamber's 63 ms
-    time constant) and is closed where, without the feedback, it reaches 81 kPa: every OFF dot
-    has popped up by then. With it, dots 0-2 rising at 64.6 kPa enlarge the chamber by 3 V_s
-    (4 %), the fill lags, the chamber closes below 80.2 kPa and dots 3-5 stay OFF. The second
-    run finds that, the third confirms it (3 runs). The largest pressure change is Boyle's step
-    p (1 - V / (V + 3 V_s)) at p = P_cr(0-2), 6.3 kPa, within 1 % (the valve's inflow during
-    the 82 us ramp and the 0.1 ms grid the snap is found on).
+    time constant) and is closed where, without the feedback, it reaches 0.8 kPa above the
+    higher effective P_cr: every OFF dot has popped up by then. With it, dots 0-2 rising at
+    their P_cr enlarge the chamber by 3 V_s (4 %), the fill lags, the chamber closes below dots
+    3-5's P_cr and they stay OFF. The second run finds that, the third confirms it (3 runs).
+    The largest pressure change is Boyle's step p (1 - V / (V + 3 V_s)) at p = P_cr(0-2),
+    within 1 % (the valve's inflow during the 82 us ramp and the 0.1 ms grid the snap is found
+    on).
     """
     dots = two_levels
+    p_low, p_high = dots.critical_pressure_effective[[0, 3]]
+    assert p_high - p_low > 5e3          # the two levels are apart by more than Boyle's step
     v = 30e-9
     chamber = ChamberConfig(base_volume=v, supply_gauge_pressure=90e3,
                             supply_valve=ValveConfig(conductance=0.08e-8 * v / 5000e-9))
     fill = simulate(chamber, [(0.0, "supply", True)], 0.5)
-    t_close = brentq(lambda t: fill.pressure_at(t) - fill.atmosphere - 81e3, 0.0, 0.5)
+    level = p_high + 0.8e3
+    t_close = brentq(lambda t: fill.pressure_at(t) - fill.atmosphere - level, 0.0, 0.5)
     line = Line(dots, 0.1 * np.eye(6), DRIVE, chamber)
     valves = [(0.0, "supply", True), (t_close, "supply", False)]
     bare = line.simulate([], valves, 0.5, np.zeros(6, bool), swept_volume=False)
-    assert bare.final_on.all() and bare.pressure[-1] == pytest.approx(81e3, rel=1e-6)
+    assert bare.final_on.all() and bare.pressure[-1] == pytest.approx(level, rel=1e-6)
     run = line.simulate([], valves, 0.5, np.zeros(6, bool))
     assert list(run.final_on) == [True] * 3 + [False] * 3
     assert (run.passes, run.converged) == (3, True)
-    assert run.pressure[-1] < dots.critical_pressure[3] - 2e3
-    p_snap = chamber.atmosphere_pressure + dots.critical_pressure[0]
+    assert run.pressure[-1] < p_high - 2e3
+    p_snap = chamber.atmosphere_pressure + p_low
     swept = 3 * dots.swept_volume[0]
     assert run.feedback_pressure_change == pytest.approx(p_snap * swept / (v + swept), rel=0.01)
 
@@ -179,9 +186,10 @@ def three_cells(small_surface):
 def test_a_cell_chamber_sucked_alone_snaps_only_its_dots(three_cells):
     """Layout "cell": cell 1's chamber to -1.2 P_cr, the others closed at atmosphere. Only
     cell 1's dots (6-11) snap, by pressure alone, when their chamber passes -P_cr (within 2 %,
-    the 0.1 ms output grid), and dot_pressure gives every dot its own chamber's dP."""
+    the 0.1 ms output grid; P_cr the effective one), and dot_pressure gives every dot its own
+    chamber's dP."""
     dots = three_cells
-    pcr = dots.critical_pressure[0]
+    pcr = dots.critical_pressure_effective[0]
     deep = dataclasses.replace(ChamberConfig(), vacuum_gauge_pressure=-1.2 * pcr)
     line = Line(dots, 0.1 * np.eye(18), DRIVE, deep, chamber_layout="cell")
     run = line.simulate([], [(0.0, "vacuum", True, 1)], 0.5, np.ones(18, bool))
@@ -203,7 +211,7 @@ def test_line_and_cell_chambers_agree_under_the_same_commands(three_cells):
     Erase pulses on dots 0, 6 and 12, suction to -1.2 P_cr, then overpressure to +1.2 P_cr:
     the same snaps at the same instants and the same dP at every dot within 1e-6 relative."""
     dots = three_cells
-    pcr = dots.critical_pressure[0]
+    pcr = dots.critical_pressure_effective[0]
     chamber = dataclasses.replace(ChamberConfig(), vacuum_gauge_pressure=-1.2 * pcr,
                                   supply_gauge_pressure=1.2 * pcr)
     k = 1.3 * dots.critical_field(0.0)[0] / I_MAX * np.eye(18)

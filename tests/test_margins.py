@@ -138,8 +138,8 @@ def test_margin_figures_draw_the_margins_numbers(small_surface, tmp_path):
     window = None if not len(holds) else (round(holds.min(), 2), round(holds.max(), 2))
     assert window == m.read_window_kPa
     assert read["min_critical_pressure_kPa"] == m.min_critical_pressure_kPa
-    assert m.min_critical_pressure_kPa == pytest.approx(dots.critical_pressure.min() / 1e3,
-                                                        abs=0.005)
+    assert m.min_critical_pressure_kPa == pytest.approx(
+        dots.critical_pressure_effective.min() / 1e3, abs=0.005)
 
 
 def test_margins_plot_into_a_file_is_a_one_line_error(small_surface, tmp_path, capsys):

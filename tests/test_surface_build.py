@@ -11,7 +11,8 @@ from dotfe.surface import ResponseSurface
 from dotfe.surface_file import SurfaceFileError, SurfaceGrid, read_surface
 from controller.cli import main
 from dotfe.design import Material, MeshSpec
-from dotfe.surface_build import _mirror_levels, build_surface
+from dotfe.surface_build import build_surface
+from dotfe.surface_file import mirror_levels
 
 MESH = MeshSpec(4, 2.0)
 GRID = SurfaceGrid(thickness_mm=(0.2, 0.3), prestretch=(0.05, 0.15), pressure_levels=3)
@@ -136,5 +137,5 @@ def test_the_mirror_level_of_each_pressure_level_is_its_reverse(levels):
     # B_c^{OFF->ON}(s) is B_c^{ON->OFF}(-s): the level at the reversed index, also where the
     # levels' rounding to 1e-6 leaves them a digit off symmetric (129 levels: -0.885938 and
     # 0.885937)
-    assert _mirror_levels(SurfaceGrid(pressure_levels=levels).pressure_fraction) == \
+    assert mirror_levels(SurfaceGrid(pressure_levels=levels).pressure_fraction) == \
         list(reversed(range(levels)))

@@ -10,6 +10,10 @@ def register(sub):
     d.add_argument("--min-height-mm", type=float, default=0.4,
                    help="smallest dot height that meets the spec (default 0.4, Library of "
                         "Congress; the paper's Fig. 3a uses 0.48)")
+    d.add_argument("--threshold", choices=("effective", "axisymmetric"), default="effective",
+                   help="judge designs on the effective thresholds (the lower of the "
+                        "axisymmetric fold and the first asymmetric onset; default) or on the "
+                        "axisymmetric folds alone")
     d.add_argument("--plot", metavar="DIR", help="write the design-space figures (PNG) into DIR")
     d.add_argument("--json", action="store_true", help="print one JSON object")
     d.set_defaults(run=run)
@@ -21,7 +25,7 @@ def run(args):
     from dotfe.surface import ResponseSurface
     from dotfe.design import HEIGHT_RANGE_MM
     space = design_space(ResponseSurface.load(args.surface),
-                         (args.min_height_mm, HEIGHT_RANGE_MM[1]))
+                         (args.min_height_mm, HEIGHT_RANGE_MM[1]), args.threshold)
     if args.plot:
         from cell.design_plots import plot_design_space
         for path in plot_design_space(space, args.plot):
