@@ -109,6 +109,12 @@ class Material:
         return QUADRANT_TO_RADIAL * self.remanence
 
 
+# The largest mesh accepted: 4000 elements along the radius is D/t of about 1000 at the
+# production mesh (6 through t, aspect 1), minutes of FE; beyond, a design is refused, not run
+# for hours (the paper's scaled-up plates reach D/t = 150).
+MAX_ELEMENTS_ALONG_RADIUS = 4000
+
+
 @dataclass(frozen=True)
 class MeshSpec:
     """Structured P2 triangle mesh of the plate's (r, z) section.
@@ -137,4 +143,10 @@ class MeshSpec:
 
     def elements_along_radius(self, design):
         dz = design.thickness / self.elements_through_thickness
-        return max(8, math.ceil(design.plate_radius / (self.max_aspect_ratio * dz)))
+        n = max(8, math.ceil(design.plate_radius / (self.max_aspect_ratio * dz)))
+        if n > MAX_ELEMENTS_ALONG_RADIUS:
+            raise ValueError(f"D/t = {design.diameter / design.thickness:.4g} needs {n} elements "
+                             f"along the radius at this mesh, more than the "
+                             f"{MAX_ELEMENTS_ALONG_RADIUS} this model solves in reasonable time "
+                             "(the paper's plates reach D/t = 150)")
+        return n

@@ -73,6 +73,11 @@ def test_power_table_reports_a_failed_limit(tmp_path, capsys):
     assert "FAIL" in line and "margin -" in line
 
 
-def test_bad_critical_field_is_a_value_error(tmp_path, capsys):
-    with pytest.raises(ValueError, match="critical-field-mT"):
-        _run(tmp_path, capsys, "--critical-field-mT", "-5")
+def test_bad_critical_field_is_refused_where_it_is_parsed(tmp_path, capsys):
+    """A negative or non-finite field is an argument error (exit 2, one line), before any
+    transient runs."""
+    for value in ("-5", "nan"):
+        with pytest.raises(SystemExit) as stop:
+            _run(tmp_path, capsys, "--critical-field-mT", value)
+        assert stop.value.code == 2
+        assert "critical-field-mT" in capsys.readouterr().err

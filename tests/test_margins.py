@@ -149,4 +149,4 @@ def test_margins_plot_into_a_file_is_a_one_line_error(small_surface, tmp_path, c
     code = main(["margins", "--config", str(_small_device(tmp_path)), "--surface",
                  str(small_surface.path), "--plot", str(blocker)])
     err = capsys.readouterr().err.strip().splitlines()
-    assert code == 2 and len(err) == 1 and f"{blocker} exists and is not a directory" in err[0]
+    assert code == 2 and len(err) == 1 and f"{blocker}: exists and is not a directory" in err[0]

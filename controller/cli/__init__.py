@@ -52,3 +52,11 @@ def main(argv=None):
     except (ConfigError, ValueError, OSError, RuntimeError) as err:  # incl. ContinuationFailure
         print(f"braille-sim: error: {err}", file=sys.stderr)
         return 2
+    except MemoryError:
+        print("braille-sim: error: out of memory (the problem asked for is too large for this "
+              "machine)", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        # files are written atomically or after the work: nothing half-written is left
+        print("braille-sim: interrupted", file=sys.stderr)
+        return 130

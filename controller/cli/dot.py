@@ -1,7 +1,10 @@
 """``braille-sim dot``: characterize one dot by finite elements."""
 import json
 
-from controller.cli.common import add_config, number, positive_float, say
+from controller.cli.common import add_config, number, output_dir, output_file, positive_float, say
+
+MAX_SWEEP_LEVELS = 101       # a sweep of more levels is hours of FE work: refused
+MAX_MODES = 32
 
 
 def register(sub):
@@ -46,10 +49,15 @@ def run(args):
     mesh = cfg.mesh
     for _ in range(args.mesh_level):
         mesh = mesh.refined()
-    if args.sweep < 0 or args.sweep == 1:
-        raise ValueError("--sweep needs 0 (none) or at least 2 levels")
-    if args.modes < 0:
-        raise ValueError("--modes needs 0 (skip) or a number of modes")
+    if args.sweep < 0 or args.sweep == 1 or args.sweep > MAX_SWEEP_LEVELS:
+        raise ValueError(f"--sweep needs 0 (none) or 2 to {MAX_SWEEP_LEVELS} levels")
+    if not 0 <= args.modes <= MAX_MODES:
+        raise ValueError(f"--modes needs 0 (skip) or a number of modes up to {MAX_MODES}")
+    if args.save:
+        output_file("--save", args.save)
+    if args.plot:
+        output_dir("--plot", args.plot)
+    mesh.elements_along_radius(design)       # an absurd D/t is refused here, not run for hours
     result = characterize(design, cfg.material, mesh, pressures_kPa=args.pressure_kPa,
                           sweep_levels=args.sweep, azimuthal_modes=args.modes,
                           progress=None if args.json else say)

@@ -2,7 +2,7 @@
 import json
 import sys
 
-from controller.cli.common import add_config, say
+from controller.cli.common import add_config, output_dir, say
 
 
 def register(sub):
@@ -25,8 +25,7 @@ def run(args):
     if args.lines < 1:
         raise ValueError("--lines must be at least 1")
     if args.plot:
-        from cell.margins_plots import output_directory
-        output_directory(args.plot)        # a bad DIR fails before the margins are computed
+        output_dir("--plot", args.plot)    # a bad DIR fails before the margins are computed
     m, line = line_margins(cfg, args.surface, args.lines, say)
     if args.plot:
         from cell.margins_plots import plot_margins

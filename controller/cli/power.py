@@ -1,7 +1,7 @@
 """``braille-sim power``: the power budget of the configured coils, as a table or JSON."""
 import json
 
-from controller.cli.common import add_config, number, say
+from controller.cli.common import add_config, number, output_dir, positive_float, say
 
 
 def register(sub):
@@ -11,7 +11,8 @@ def register(sub):
                                    "battery; each configured limit with its margin.")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="DIR", help="write current, field and rail PNGs to DIR")
-    p.add_argument("--critical-field-mT", type=float, default=None, dest="critical_field_mT",
+    p.add_argument("--critical-field-mT", type=positive_float("--critical-field-mT"), default=None,
+                   dest="critical_field_mT",
                    help="field the dot needs to snap (default: response surface or config)")
     p.add_argument("--pulse-library", metavar="DIR", default=None,
                    help="where SPICE transients are cached (default ~/.cache/braille-sim)")
@@ -31,6 +32,9 @@ def run(args):
     from controller.config import load_config
     from controller.power import device_power_budget
     cfg = load_config(args.config)
+    for option, directory in (("--plot", args.plot), ("--pulse-library", args.pulse_library)):
+        if directory:
+            output_dir(option, directory)      # before the transients, not after
     critical = None
     if args.critical_field_mT is not None:
         if not args.critical_field_mT > 0:

@@ -1,26 +1,37 @@
 """``braille-sim surface build|info|check|stability``: dot response surfaces."""
 import argparse
+import math
 import json
 import sys
 
 from dotfe.surface_file import grid_steps
 from dotfe.surface_tools import GRID_KEYS
-from controller.cli.common import say
+from controller.cli.common import number, say
+
+
+MAX_GRID_VALUES = 200        # per axis: a grid of more is days of FE work, refused
 
 
 def value_list(name):
-    """'0.1,0.2' or a range 'start:stop:step' (stop included) into a tuple of floats."""
+    """'0.1,0.2' or a range 'start:stop:step' (stop included) into a tuple of positive finite
+    floats (at most MAX_GRID_VALUES)."""
     def parse(text):
         try:
             if ":" in text:
                 start, stop, step = (float(x) for x in text.split(":"))
-                if step <= 0 or stop < start:
+                if not (step > 0 and stop >= start and (stop - start) / step < MAX_GRID_VALUES):
                     raise ValueError
-                return grid_steps(start, stop, step)
-            return tuple(float(x) for x in text.split(",") if x.strip())
+                values = grid_steps(start, stop, step)
+            else:
+                values = tuple(float(x) for x in text.split(",") if x.strip())
+            if not values or len(values) > MAX_GRID_VALUES or \
+                    not all(math.isfinite(v) and v > 0 for v in values):
+                raise ValueError
+            return values
         except ValueError:
             raise argparse.ArgumentTypeError(
-                f"{name} takes numbers 'a,b,c' or a range 'start:stop:step', got {text!r}") from None
+                f"{name} takes positive finite numbers 'a,b,c' or a range 'start:stop:step' (at "
+                f"most {MAX_GRID_VALUES} values), got {text!r}") from None
     return parse
 
 
@@ -54,7 +65,7 @@ def register(sub):
     c.add_argument("file", nargs="?", help="surface file (default: the shipped one)")
     c.add_argument("--points", type=int, default=8, metavar="N",
                    help="cell centres to check, spread over the grid (default 8)")
-    c.add_argument("--min-thickness-mm", type=float, default=0.0,
+    c.add_argument("--min-thickness-mm", type=number, default=0.0,
                    help="check only cells of thicker plates (thin ones are slow to compute)")
     c.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
     c.set_defaults(run=run_check)
@@ -101,6 +112,9 @@ def run_info(args):
 
 def run_check(args):
     from dotfe.surface_tools import interpolation_report
+    _workers(args)
+    if args.points < 1:
+        raise ValueError(f"--points must be at least 1, got {args.points}")
     print(interpolation_report(args.file, args.points, args.min_thickness_mm, args.workers, say))
     return 0
 

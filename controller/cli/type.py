@@ -1,11 +1,12 @@
 """`braille-sim type "TEXT"`: the main job. The text in braille on the simulated display, the
 firmware's refresh plan, and the verified outcome of every refresh a reader would see."""
 import argparse
+import math
 import json
 import sys
 from pathlib import Path
 
-from controller.cli.common import add_config, say
+from controller.cli.common import add_config, output_file, say
 from controller.report_type import STEPPED_UP_TO
 
 
@@ -39,8 +40,8 @@ def _not_negative(text):
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number of ms, got {text!r}") from None
-    if not value >= 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0 ms, got {text}")
+    if not (value >= 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0 ms, got {text}")
     return value
 
 
@@ -63,6 +64,8 @@ def run(args):
     from controller.report_type import type_text
     if args.lines is not None and args.lines < 1:
         raise ValueError(f"--lines must be at least 1, got {args.lines}")
+    if args.plot:
+        output_file("--plot", args.plot)       # before the simulation, not after
     summary, report = type_text(_text(args), grade=args.grade or 1, table=args.table,
                                 lines=args.lines, model=args.model,
                                 power_loss_ms=args.power_loss_ms, config=args.config,
