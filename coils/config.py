@@ -7,8 +7,41 @@ choices of this project (marked "design choice") that a user is expected to chan
 """
 from dataclasses import dataclass, field
 
+import math
+
 from coils.wire import AWG_MAX, AWG_MIN
-from dotfe.units import check, fraction, non_negative, positive, unit
+
+# The house rules of a configuration section, as ``dotfe.units`` states them for dotfe, cell
+# and controller: coils may import none of those packages (the layers), so it keeps these few
+# lines of its own. The device file's loader (``dotfe.units.section_from_mapping``, called by
+# controller.config) reads the ``unit`` metadata the same way for every package.
+
+
+def unit(name):
+    """Field metadata: users write this field in ``name``."""
+    return {"unit": name}
+
+
+def check(obj, rules):
+    """Raise ValueError naming the first field of ``obj`` that breaks its rule."""
+    for name, rule, text in rules:
+        value = getattr(obj, name)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"{name}: must be a finite number, got {value!r}")
+        if not rule(value):
+            raise ValueError(f"{name}: must be {text}, got {value!r}")
+
+
+def positive(name):
+    return (name, lambda v: v > 0, "positive")
+
+
+def non_negative(name):
+    return (name, lambda v: v >= 0, "zero or positive")
+
+
+def fraction(name):
+    return (name, lambda v: 0 < v <= 1, "in (0, 1]")
 
 
 @dataclass(frozen=True)

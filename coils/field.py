@@ -17,7 +17,9 @@ exponentially for any point outside the winding (the integrand is analytic there
 import numpy as np
 from scipy.special import ellipe, ellipk
 
-from dotfe.units import MU0
+# H/m, the exact pre-2019 value (the SI 2019 one differs by 5e-10 relative); the same number as
+# dotfe.units.MU0, written here because coils imports nothing of dotfe (the layers)
+MU0 = 4e-7 * np.pi
 
 _AXIS = 1e-12       # m: points closer to the axis than this are treated as on it
 

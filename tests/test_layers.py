@@ -3,13 +3,14 @@
 The layers (DESIGN.md, "The four packages and the flow of data"):
 
 - ``dotfe`` imports nothing of ``cell``, ``coils`` or ``controller``;
-- ``coils`` imports nothing of ``cell`` or ``controller``, and of ``dotfe`` only ``dotfe.units``;
+- ``coils`` imports nothing of ``dotfe``, ``cell`` or ``controller``;
 - ``cell`` may import ``coils`` and, of ``dotfe``, only the data modules (``DOTFE_DATA_MODULES``:
   the design, the surface and its file format, and units), never the FE solver;
 - ``controller`` may import everything.
 
-The one exception that crosses every layer is ``dotfe.units``: the shared house-rules module
-(units, MU0, range checks, the unit-tagged config mapping) that every package may use.
+``dotfe.units`` holds the house rules of a configuration section (units, range checks, the
+unit-tagged mapping) for dotfe, cell and controller; coils, which may import none of them, keeps
+its own copy of the two small helpers its sections need (``coils.config``).
 
 Every import counts: module level and inside function bodies, ``import x.y`` and
 ``from x import y``, relative imports resolved against the importing module. A second rule: no
@@ -28,12 +29,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("dotfe", "cell", "coils", "controller")
-SHARED_MODULE = "dotfe.units"
 DOTFE_DATA_MODULES = ("dotfe.units", "dotfe.design", "dotfe.surface", "dotfe.surface_file")
 # what each package may import of the OTHER packages (None: everything)
 ALLOWED = {
     "dotfe": (),
-    "coils": (SHARED_MODULE,),
+    "coils": (),
     "cell": ("coils",) + DOTFE_DATA_MODULES,
     "controller": None,
 }
@@ -160,8 +160,8 @@ CLEAN = {
     "dotfe/units.py": "MU0 = 1.0\ndef _check(x):\n    return x\n",
     "dotfe/design.py": "from dotfe.units import MU0\nfrom .units import _check\n",
     "dotfe/model.py": "import numpy as np\nfrom dotfe import design\n",
-    "coils/config.py": "from dotfe.units import MU0\ndef _check(x):\n    return x\n",
-    "coils/field.py": "from . import config\nfrom .config import _check\nimport dotfe.units\n",
+    "coils/config.py": "MU0 = 1.0\ndef _check(x):\n    return x\n",
+    "coils/field.py": "from . import config\nfrom .config import _check\nimport numpy\n",
     "cell/sub/__init__.py": "",
     "cell/sub/deep.py": "from ..line import Line\nfrom .. import line\n",
     "cell/line.py": """\
@@ -200,6 +200,7 @@ def test_planted_upward_imports_are_reported(tmp_path):
     planted["dotfe/loading.py"] = "import controller.cli\n"
     planted["coils/drive.py"] = "from dotfe.design import DotDesign\n"
     planted["coils/plots.py"] = "def g():\n    import cell.line as line\n"
+    planted["coils/wire.py"] = "from dotfe.units import check\n"     # not even the house rules
     planted["cell/snap.py"] = "from dotfe import model\n"          # the solver: not allowed
     planted["cell/chambers.py"] = "x = 1\nfrom controller.config import load_config\n"
     got = check_layers(_tree(tmp_path, planted))
@@ -208,6 +209,7 @@ def test_planted_upward_imports_are_reported(tmp_path):
         "cell/snap.py:1: cell imports dotfe.model (layers: cell may not)",
         "coils/drive.py:1: coils imports dotfe.design (layers: coils may not)",
         "coils/plots.py:2: coils imports cell.line (layers: coils may not)",
+        "coils/wire.py:1: coils imports dotfe.units (layers: coils may not)",
         "dotfe/loading.py:1: dotfe imports controller.cli (layers: dotfe may not)",
         "dotfe/model.py:4: dotfe imports cell.line (layers: dotfe may not)",
     ]
