@@ -116,7 +116,6 @@ class SlotModel:
             raise ValueError(f"the chamber pressure {pressure / 1e3:g} kPa alone snaps some dots "
                              f"({direction}): no write threshold there")
         unit = np.nan_to_num(static, nan=np.nanmax(static))
-        n = len(unit)
         factors = SCAN_START * SCAN_RATIO ** np.arange(
             int(np.ceil(np.log(SCAN_END / SCAN_START) / np.log(SCAN_RATIO))) + 1)
         snapped = np.array([self._snaps(f * unit, pressure, direction) for f in factors])

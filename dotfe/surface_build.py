@@ -15,8 +15,6 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-import numpy as np
-
 from dotfe.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key, mirror_levels,
                                missing_record, read_surface, write_surface)
 from dotfe.units import section_to_mapping

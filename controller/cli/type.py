@@ -1,12 +1,11 @@
 """`braille-sim type "TEXT"`: the main job. The text in braille on the simulated display, the
 firmware's refresh plan, and the verified outcome of every refresh a reader would see."""
 import argparse
-import math
 import json
 import sys
 from pathlib import Path
 
-from controller.cli.common import add_config, output_file, say
+from controller.cli.common import add_config, number, output_file, say
 from controller.report_type import STEPPED_UP_TO
 
 
@@ -36,12 +35,9 @@ def register(sub):
 
 
 def _not_negative(text):
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of ms, got {text!r}") from None
-    if not (value >= 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"must be a finite number >= 0 ms, got {text}")
+    value = number(text)                 # a finite number, else a one-line error
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0 ms, got {text}")
     return value
 
 
