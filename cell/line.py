@@ -120,12 +120,13 @@ class Line:
         self.surface = None
 
     @classmethod
-    def build(cls, config, surface=None):
+    def build(cls, config, surface=None, coils=None):
         """The line of a ``DeviceConfig``: scattered dots from the (shipped) surface, the
-        coils' crosstalk and drive, the chambers."""
+        coils' crosstalk and drive (``coils``: their ``coils.model.CoilModel`` if built
+        before, else built here), the chambers."""
         from dotfe.surface import ResponseSurface
         surface = surface or ResponseSurface.load()
-        coils = coil_model(config.coils)
+        coils = coils or coil_model(config.coils)
         n = DOTS_PER_CELL * config.coils.layout.cells_per_line
         dots = DotArray.scattered(surface, config.dot, n, config.cell.scatter,
                                   config.cell.dynamics)

@@ -179,7 +179,7 @@ class Margins:
         return d
 
 
-def _binding(erase, set_, window, stepped=None):
+def _binding(erase, set_, window, yields=None):
     for phase, m in (("erase", erase), ("set", set_)):
         if m.unknown:
             return (f"{phase}: {m.unknown} dots' thresholds are unknown at {m.pressure_kPa:g} kPa "
@@ -193,10 +193,10 @@ def _binding(erase, set_, window, stepped=None):
     name, value = min(names, key=lambda kv: kv[1])
     if window is None and value > 0:
         return "read: no pressure gives every ON dot the finger's force"
-    if value > 0 and stepped is not None and stepped[0] < 1.0:
-        line, dot, why = stepped[1][0]
-        return (f"write yield: {len(stepped[1])} dots fail in the time-stepped Monte Carlo "
-                f"refreshes (first: line {line + 1}, dot {dot + 1} {why})")
+    if value > 0 and yields is not None and yields.stepped < 1.0:
+        line, dot, why = yields.stepped_failures[0]
+        return (f"write yield: {yields.stepped_failure_count} dots fail in the time-stepped "
+                f"Monte Carlo refreshes (first: line {line + 1}, dot {dot + 1} {why})")
     return name
 
 
@@ -254,8 +254,35 @@ def min_pulse_width(dots, drive, own_field_per_ampere, pressure, direction="on_t
     return hi
 
 
-def device_margins(line, config, monte_carlo_lines=20):
-    """Margins of the device as configured (its chamber levels and full pulse amplitude)."""
+@dataclass(frozen=True)
+class MonteCarloYields:
+    """The write yield over Monte Carlo lines: static thresholds, and time-stepped with the
+    first few dots that failed (line, dot, why)."""
+    static: float
+    stepped: float
+    stepped_failures: list             # the first ten
+    stepped_failure_count: int
+
+
+def monte_carlo_yields(line, config, monte_carlo_lines=20):
+    """The ``MonteCarloYields`` of ``monte_carlo_lines`` lines drawn from the scatter (seeds
+    after the line's own), with the line's coils, drive and chambers."""
+    chamber, limits = config.cell.chamber, config.coils.limits
+    scatter = config.cell.scatter
+    lines = [DotArray.scattered(line.surface, config.dot, len(line.dots),
+                                dataclasses.replace(scatter, seed=scatter.seed + 1000 + m),
+                                config.cell.dynamics)
+             for m in range(monte_carlo_lines)]
+    full = line.drive.voltage / line.drive.resistance
+    static = write_yield(lines, line.crosstalk, full, chamber.vacuum_gauge_pressure,
+                         chamber.supply_gauge_pressure, limits.max_simultaneous_coils)
+    stepped, failures = stepped_write_yield(line, lines, config)
+    return MonteCarloYields(static, stepped, failures[:10], len(failures))
+
+
+def device_margins(line, config, monte_carlo_lines=20, yields=None):
+    """Margins of the device as configured (its chamber levels and full pulse amplitude);
+    ``yields``: its ``MonteCarloYields`` if computed before, else computed here."""
     chamber, limits = config.cell.chamber, config.coils.limits
     full = line.drive.voltage / line.drive.resistance
     k = line.crosstalk
@@ -265,24 +292,17 @@ def device_margins(line, config, monte_carlo_lines=20):
                                                    (chamber.supply_gauge_pressure, "off_to_on"))]
               for threshold in ("effective", "axisymmetric")}
     erase, set_ = phases["effective"]
-    scatter = config.cell.scatter
-    lines = [DotArray.scattered(line.surface, config.dot, len(line.dots),
-                                dataclasses.replace(scatter, seed=scatter.seed + 1000 + m),
-                                config.cell.dynamics)
-             for m in range(monte_carlo_lines)]
-    y = write_yield(lines, k, full, chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure,
-                    limits.max_simultaneous_coils)
-    stepped = stepped_write_yield(line, lines, config)
+    yields = yields or monte_carlo_yields(line, config, monte_carlo_lines)
     window = read_window(line.dots, config.cell.reading.finger_force)
     best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils)
     width = min_pulse_width(line.dots, line.drive, abs(k[0, 0]), chamber.vacuum_gauge_pressure)
     switching = switching_times(chamber)
-    return Margins(erase, set_, 1.0, full, y,
+    return Margins(erase, set_, 1.0, full, yields.static,
                    None if window is None else tuple(round(p / 1e3, 2) for p in window),
-                   best, _binding(erase, set_, window, stepped),
+                   best, _binding(erase, set_, window, yields),
                    None if width is None else round(width * 1e6, 2),
                    round(switching.to_suction * 1e3, 2), round(switching.to_overpressure * 1e3, 2),
                    round(float(line.dots.critical_pressure_effective.min()) / 1e3, 2),
                    *phases["axisymmetric"],
                    round(float(line.dots.critical_pressure.min()) / 1e3, 2),
-                   stepped[0], stepped[1][:10])
+                   yields.stepped, yields.stepped_failures)

@@ -1,24 +1,10 @@
-"""The margins of a configured device (``braille-sim margins``): compute them on its line, and
-say in words whether its half-select scheme works.
+"""The margins of a configured device (``braille-sim margins``) in words: whether its
+half-select scheme works (``controller.margins`` computes them on its line).
 
 ``config`` is a device configuration, used duck-typed (``config.dot``, ``config.cell``,
 ``config.coils``): this module does not import the controller that defines it.
 """
 import numpy as np
-
-
-def line_margins(config, surface=None, monte_carlo_lines=20, say=None):
-    """(``cell.margins.Margins``, the ``cell.line.Line`` they were computed on) of the device
-    ``config`` with dots from ``surface`` (a file; default: the shipped response surface).
-    ``say(text)`` hears the slow step."""
-    from cell.line import Line
-    from cell.margins import device_margins
-    from dotfe.surface import ResponseSurface
-    surface = ResponseSurface.load(surface)
-    if say:
-        say("building the line and its Monte Carlo copies")
-    line = Line.build(config, surface)
-    return device_margins(line, config, monte_carlo_lines), line
 
 
 def _against(effective, axisymmetric):

@@ -97,6 +97,30 @@ class SlotModel:
             self._cache[key] = PhaseThresholds(key, down, up, down_upper, up_upper)
         return self._cache[key]
 
+    def node_arrays(self):
+        """Every computed pressure node as plain arrays (the device build cache stores them):
+        ``pressure`` (k,) Pa, and ``down``, ``up``, ``down_upper``, ``up_upper`` (k, n_dots)."""
+        nodes = [self._cache[k] for k in sorted(k for k in self._cache if not isinstance(k, tuple))]
+        out = {"pressure": np.array([n.pressure for n in nodes], float)}
+        for name in ("down", "up", "down_upper", "up_upper"):
+            out[name] = np.array([getattr(n, name) for n in nodes], float).reshape(
+                len(nodes), len(self.line.dots))
+        return out
+
+    def add_node_arrays(self, arrays):
+        """Take nodes computed before (``node_arrays`` of the same line and pulse)."""
+        n = len(self.line.dots)
+        for k, p in enumerate(np.asarray(arrays["pressure"], float)):
+            rows = [np.asarray(arrays[name][k], float) for name in ("down", "up", "down_upper",
+                                                                      "up_upper")]
+            if any(r.shape != (n,) for r in rows):
+                raise ValueError(f"slot windows for {rows[0].shape} dots, the line has {n}")
+            self._cache[round(float(p))] = PhaseThresholds(round(float(p)), *rows)
+
+    @property
+    def node_count(self):
+        return sum(not isinstance(k, tuple) for k in self._cache)
+
     def _snaps(self, amplitude, pressure, direction):
         """Whether each dot snaps under a pulse of ``amplitude`` (T, >= 0, toward its snap)."""
         dots = self.line.dots
@@ -130,6 +154,8 @@ class SlotModel:
         """Bisect between scan steps index - 1 and index (inf where index < 0; the scan's
         start where the dot already snaps at the first step)."""
         found = index >= 0
+        if not found.any():            # no dot has this edge: nothing to bisect
+            return np.full(len(index), np.inf)
         k = np.maximum(index, 0)
         hi = factors[k] * unit
         lo = np.where(k > 0, factors[np.maximum(k - 1, 0)], 0.0) * unit

@@ -17,6 +17,7 @@ import numpy as np
 
 from coils.config import DOTS_PER_CELL
 from controller import scheduler
+from controller.build_cache import cached_coil_model, device_key
 from controller.firmware import Firmware
 from controller.plant import ChamberPlant
 
@@ -86,16 +87,39 @@ class Display:
         self._weak = None                              # dots a finger presses flat when ON
 
     @classmethod
-    def build(cls, config=None, surface=None, progress=None):
+    def build(cls, config=None, surface=None, progress=None, cache=None):
+        """The display of a ``DeviceConfig`` (default: the shipped device) with dots from a
+        ``ResponseSurface`` (default: the shipped one). What the build costs (the coils' FE,
+        the dots' dynamic windows) comes from the device build cache (``cache``: a
+        ``controller.build_cache.BuildCache``; default the user's) when it was built before."""
         from cell.line import Line
         from cell.slot_model import SlotModel
+        from controller.build_cache import BuildCache
         from controller.config import load_config
+        from dotfe.surface import ResponseSurface
         config = config or load_config()
-        say = progress or (lambda text: None)
-        say("building the line: coils' crosstalk and the scattered dots")
-        line = Line.build(config, surface)
-        say("the dots' dynamic thresholds for the write pulse")
-        return cls(config, line, SlotModel(line, config.coils.pulse.width))
+        surface = surface or ResponseSurface.load()
+        say = progress if progress is not None else (lambda text: None)
+        cache = cache if cache is not None else BuildCache(say=say)
+        key = device_key(config, surface.checksum)
+        coils = cached_coil_model(cache, config)
+        line = Line.build(config, surface, coils)
+        slot_model = SlotModel(line, config.coils.pulse.width)
+        windows = cache.load(key, "slot_windows")
+        if windows is not None:
+            try:
+                slot_model.add_node_arrays(windows)
+            except (KeyError, ValueError):
+                say("cache entry slot_windows does not fit this line: rebuilding it")
+        known = slot_model.node_count
+        if not known:
+            say("building the dots' dynamic thresholds for the write pulse (once for this "
+                "device; cached)" if cache.enabled else "building the dots' dynamic "
+                "thresholds for the write pulse (--no-cache)")
+        display = cls(config, line, slot_model)      # the firmware asks for its nodes
+        if slot_model.node_count != known:
+            cache.save(key, "slot_windows", slot_model.node_arrays())
+        return display
 
     @property
     def cells_per_line(self):

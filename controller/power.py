@@ -26,13 +26,16 @@ def device_critical_field(cfg, pressure_kPa=None, say=None):
 
 
 def device_power_budget(cfg, critical_field=None, write_pressure_kPa=None, pulse_library=None,
-                        say=None):
+                        say=None, cache=None):
     """(budget, runs) of the device's coils (``coils.power.power_budget_with_runs``). The
     critical field (T) is ``critical_field`` when given, else the configured dot's for the
     write phases (or for ON->OFF at ``write_pressure_kPa``). ``pulse_library``: where SPICE
-    transients are cached (default ~/.cache/braille-sim); ``say(text)`` hears progress."""
+    transients are cached (default ~/.cache/braille-sim); ``say(text)`` hears progress; the coil
+    model comes from the device build cache ``cache`` (default: the user's)."""
     from coils.drive import PulseLibrary
     from coils.power import power_budget_with_runs
+    from controller.build_cache import BuildCache, cached_coil_model
     if critical_field is None:
         critical_field = device_critical_field(cfg, write_pressure_kPa, say)
-    return power_budget_with_runs(cfg.coils, critical_field, PulseLibrary(pulse_library))
+    model = cached_coil_model(cache or BuildCache(say=say), cfg)
+    return power_budget_with_runs(cfg.coils, critical_field, PulseLibrary(pulse_library), model)

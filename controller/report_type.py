@@ -108,25 +108,29 @@ def text_report(s, results, display):
     return "\n".join(out)
 
 
-def build_display(config=None, surface=None, progress=None):
+def build_display(config=None, surface=None, progress=None, cache=True):
     """A fresh ``Display`` of the device configuration file ``config`` (default: shipped) with
-    dots from the response surface file ``surface`` (default: the shipped one)."""
+    dots from the response surface file ``surface`` (default: the shipped one); ``cache``
+    False builds it afresh and stores nothing (the device build cache)."""
     from dotfe.surface import ResponseSurface
+    from controller.build_cache import BuildCache
     from controller.config import load_config
     from controller.display import Display
     device = load_config(config)
     surface = ResponseSurface.load(surface) if surface else None
-    return Display.build(device, surface, progress=progress)
+    return Display.build(device, surface, progress=progress,
+                         cache=BuildCache(enabled=cache, say=progress))
 
 
 def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms=None,
-              config=None, surface=None, plot=None, progress=None):
+              config=None, surface=None, plot=None, progress=None, cache=True):
     """Show ``text`` on a fresh simulated display, line by line (at most ``lines`` display
     lines, panning), and verify every refresh. ``model``: "stepped" (every pulse time-stepped),
     "slots" (per-dot dynamic thresholds) or "auto" (stepped up to ``STEPPED_UP_TO`` refreshes
     or with a plot); ``power_loss_ms``: cut the power that far into the first refresh, then
     power up and recover; ``plot``: a PNG file of the timeline. Returns (summary dict, its
-    text report); ``summary["all_correct"]`` says whether every dot ended where it should."""
+    text report); ``summary["all_correct"]`` says whether every dot ended where it should.
+    ``cache`` False: build the device afresh and store nothing (``controller.build_cache``)."""
     from controller.layout import pages
     from controller.translate import UntranslatableError, translate
     try:
@@ -138,7 +142,7 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
         check_plot_path(plot)
         if model == "slots":
             raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
-    display = build_display(config, surface, progress)
+    display = build_display(config, surface, progress, cache)
     shown = pages(translation, display.cells_per_line)[:lines]
     model = model if model != "auto" else (
         "stepped" if len(shown) <= STEPPED_UP_TO or plot else "slots")

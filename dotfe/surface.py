@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from dotfe.design import DIRECTIONS, on_to_off_pressure
-from dotfe.surface_file import SurfaceGrid, design_key, read_surface
+from dotfe.surface_file import SurfaceGrid, checksum, design_key, read_surface
 
 DEFAULT_SURFACE_NAME = "default_surface.json"
 CURVE_POINTS = 41
@@ -62,6 +62,13 @@ class ResponseSurface:
     def load(cls, path=None):
         path = default_surface_path() if path is None else Path(path)
         return cls(read_surface(path), path)
+
+    @property
+    def checksum(self):
+        """The sha256 of the payload (what the file carries; the device build cache's key)."""
+        if getattr(self, "_checksum", None) is None:
+            self._checksum = checksum(self.payload)
+        return self._checksum
 
     @property
     def records(self):

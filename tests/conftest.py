@@ -50,6 +50,19 @@ def pytest_runtest_setup(item):
             pytest.skip(message)
 
 
+@pytest.fixture(scope="session", autouse=True)
+def private_build_cache(tmp_path_factory):
+    """The tests' device builds go to a cache of their own (shared by the session), never the
+    user's: ``controller.build_cache`` reads $BRAILLE_SIM_CACHE."""
+    old = os.environ.get("BRAILLE_SIM_CACHE")
+    os.environ["BRAILLE_SIM_CACHE"] = str(tmp_path_factory.mktemp("build_cache"))
+    yield
+    if old is None:
+        os.environ.pop("BRAILLE_SIM_CACHE", None)
+    else:
+        os.environ["BRAILLE_SIM_CACHE"] = old
+
+
 @pytest.fixture(scope="session")
 def default_dot():
     """The default design fabricated on a coarse mesh (4 x aspect 2): quick, and converged

@@ -110,7 +110,7 @@ def _reached(*args, **kwargs):
 @pytest.mark.parametrize("argv, target", [
     (["dot", "--save", "{missing}/x.json"], ("dotfe", "characterize")),
     (["dot", "--plot", "{file}"], ("dotfe", "characterize")),
-    (["margins", "--plot", "{file}"], ("cell.margins_report", "line_margins")),
+    (["margins", "--plot", "{file}"], ("controller.margins", "device_line_margins")),
     (["power", "--pulse-library", "{file}"], ("controller.power", "device_power_budget")),
     (["type", "abc", "--plot", "{missing}/t.png"], ("controller.report_type", "type_text")),
     (["design", "--plot", "{file}"], ("cell.design_space", "design_space")),

@@ -1,5 +1,5 @@
 """The ``braille-sim`` command: one module per subcommand (``dot``, ``power``, ``surface``,
-``design``, ``margins``, ``translate``, ``type``), each with ``register(subparsers)`` and
+``design``, ``margins``, ``translate``, ``type``, ``cache``), each with ``register(subparsers)`` and
 ``run(args)``. A subcommand parses its arguments, calls one library function and prints; its
 heavy imports happen in ``run``, so building the parser (``--help``, ``translate``) stays fast.
 Bad input ends in one line, no traceback."""
@@ -8,7 +8,7 @@ import difflib
 import importlib
 import sys
 
-SUBCOMMANDS = ("dot", "power", "surface", "design", "margins", "translate", "type")
+SUBCOMMANDS = ("dot", "power", "surface", "design", "margins", "translate", "type", "cache")
 
 
 class Parser(argparse.ArgumentParser):

@@ -70,6 +70,13 @@ def add_config(parser, help="device configuration (YAML); default: shipped"):
     parser.add_argument("--config", metavar="FILE", help=help)
 
 
+def add_no_cache(parser):
+    """The --no-cache option of the commands that build a device."""
+    parser.add_argument("--no-cache", action="store_true", dest="no_cache",
+                        help="build the device afresh and store nothing (default: reuse the "
+                             "device build cache, `braille-sim cache info`)")
+
+
 def say(text):
     """A progress callback: ``  ... text`` on standard error."""
     print(f"  ... {text}", file=sys.stderr, flush=True)

@@ -1,7 +1,7 @@
 """``braille-sim power``: the power budget of the configured coils, as a table or JSON."""
 import json
 
-from controller.cli.common import add_config, number, output_dir, positive_float, say
+from controller.cli.common import add_config, add_no_cache, number, output_dir, positive_float, say
 
 
 def register(sub):
@@ -17,6 +17,7 @@ def register(sub):
     p.add_argument("--pulse-library", metavar="DIR", default=None,
                    help="where SPICE transients are cached (default ~/.cache/braille-sim)")
     add_config(p)
+    add_no_cache(p)
     p.add_argument("--write-pressure-kPa", type=number, default=None,
                    help="one chamber pressure difference (suction < 0) at which the dot's ON->OFF "
                         "critical field is computed; default: the configured write phases, "
@@ -29,6 +30,7 @@ def run(args):
     """Print the budget; 0 when every limit passes, 1 otherwise."""
     from pathlib import Path
     from coils.power_table import format_table
+    from controller.build_cache import BuildCache
     from controller.config import load_config
     from controller.power import device_power_budget
     cfg = load_config(args.config)
@@ -42,7 +44,8 @@ def run(args):
                              f"{args.critical_field_mT!r}")
         critical = args.critical_field_mT * 1e-3
     budget, runs = device_power_budget(cfg, critical, args.write_pressure_kPa,
-                                       args.pulse_library, say)
+                                       args.pulse_library, say,
+                                       BuildCache(say=say, enabled=not args.no_cache))
     if args.plot:
         from coils.plots import write_pulse_plots
         budget["plots"] = [str(p) for p in write_pulse_plots(Path(args.plot), budget, runs)]

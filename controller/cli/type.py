@@ -5,7 +5,7 @@ import json
 import sys
 from pathlib import Path
 
-from controller.cli.common import add_config, number, output_file, say
+from controller.cli.common import add_config, add_no_cache, number, output_file, say
 from controller.report_type import STEPPED_UP_TO
 
 
@@ -26,6 +26,7 @@ def register(sub):
     p.add_argument("--power-loss-ms", type=_not_negative, metavar="T", help="cut the power T "
                    "ms into the first refresh, then power up and recover")
     add_config(p)
+    add_no_cache(p)
     p.add_argument("--surface", metavar="FILE", help="response surface (default: the shipped one)")
     p.add_argument("--plot", metavar="FILE", help="write the timeline (chamber pressure, coil "
                    "currents, dot states) as PNG")
@@ -66,7 +67,7 @@ def run(args):
                                 lines=args.lines, model=args.model,
                                 power_loss_ms=args.power_loss_ms, config=args.config,
                                 surface=args.surface, plot=args.plot,
-                                progress=None if args.json else say)
+                                progress=say, cache=not args.no_cache)
     if args.json:
         print(json.dumps(summary, ensure_ascii=False))
     else:
