@@ -12,7 +12,14 @@ import numpy as np
 
 from cell.snap import SnapModel
 from dotfe.surface import SurfaceRangeError
-from dotfe.units import unit
+from coils.config import DOTS_PER_CELL
+from dotfe.units import check, non_negative, unit
+
+
+def dot_name(index):
+    """'cell 3 dot 5' for line dot index 16 (cells and dots counted from 1), the name every
+    message and table gives a dot."""
+    return f"cell {index // DOTS_PER_CELL + 1} dot {index % DOTS_PER_CELL + 1}"
 
 
 @dataclass(frozen=True)
@@ -25,10 +32,9 @@ class ScatterConfig:
     seed: int = 1
 
     def __post_init__(self):
-        if not (self.thickness_std >= 0 and self.prestretch_std >= 0):
-            raise ValueError("scatter: standard deviations must be zero or positive")
-        if not isinstance(self.seed, int):
-            raise ValueError(f"scatter.seed: must be an integer, got {self.seed!r}")
+        check(self, [non_negative("thickness_std"), non_negative("prestretch_std"),
+                     ("seed", lambda v: isinstance(v, int) and not isinstance(v, bool)
+                      and 0 <= v < 2 ** 32, "an integer in [0, 2^32)")])
 
 
 @dataclass(frozen=True)

@@ -28,7 +28,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from cell.dots import DotArray
+from cell.dots import DotArray, dot_name
 from cell.pneumatics import switching_times
 from cell.pulses import Pulse, pulse_field
 from cell.snap import rest_position, run_from_rest
@@ -196,7 +196,7 @@ def _binding(erase, set_, window, yields=None):
     if value > 0 and yields is not None and yields.stepped < 1.0:
         line, dot, why = yields.stepped_failures[0]
         return (f"write yield: {yields.stepped_failure_count} dots fail in the time-stepped "
-                f"Monte Carlo refreshes (first: line {line + 1}, dot {dot + 1} {why})")
+                f"Monte Carlo refreshes (first: line {line + 1}, {dot_name(dot)} {why})")
     return name
 
 

@@ -63,7 +63,7 @@ def margins_report(m, config, monte_carlo_lines):
                f"overpressure in {m.to_overpressure_ms:g} ms (one refresh's pneumatic time "
                f"{m.to_suction_ms + m.to_overpressure_ms:g} ms)")
     width = m.min_pulse_width_us
-    out.append("minimum full-rail pulse for dot 1 at the erase pressure: "
+    out.append("minimum full-rail pulse for cell 1 dot 1 at the erase pressure: "
                + (f"{width:g} us" if width is not None else "none writes it"))
     b = m.best
     out.append("best static operating point: " + ("none (no pressure makes every threshold "

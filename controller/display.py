@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cell.dots import dot_name  # noqa: F401  (the facade names dots as cell does)
 from coils.config import DOTS_PER_CELL
 from controller import scheduler
 from controller.build_cache import cached_coil_model, device_key
@@ -33,11 +34,6 @@ def cells_to_dots(cells, n_cells):
 def dots_to_cells(on):
     on = np.asarray(on, bool).reshape(-1, DOTS_PER_CELL)
     return [int(sum(1 << k for k in range(DOTS_PER_CELL) if row[k])) for row in on]
-
-
-def dot_name(index):
-    """'cell 3 dot 5' for line dot index 16 (cells and dots counted from 1)."""
-    return f"cell {index // DOTS_PER_CELL + 1} dot {index % DOTS_PER_CELL + 1}"
 
 
 @dataclass

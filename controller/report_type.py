@@ -123,27 +123,37 @@ def build_display(config=None, surface=None, progress=None, cache=True):
 
 
 def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms=None,
-              config=None, surface=None, plot=None, progress=None, cache=True):
+              config=None, surface=None, plot=None, progress=None, cache=True,
+              mark_unknown=False):
     """Show ``text`` on a fresh simulated display, line by line (at most ``lines`` display
     lines, panning), and verify every refresh. ``model``: "stepped" (every pulse time-stepped),
     "slots" (per-dot dynamic thresholds) or "auto" (stepped up to ``STEPPED_UP_TO`` refreshes
     or with a plot); ``power_loss_ms``: cut the power that far into the first refresh, then
     power up and recover; ``plot``: a PNG file of the timeline. Returns (summary dict, its
     text report); ``summary["all_correct"]`` says whether every dot ended where it should.
-    ``cache`` False: build the device afresh and store nothing (``controller.build_cache``)."""
+    ``cache`` False: build the device afresh and store nothing (``controller.build_cache``);
+    ``mark_unknown``: a placeholder cell for what the table cannot translate, not an error."""
     from controller.layout import pages
     from controller.translate import UntranslatableError, translate
     try:
-        translation = translate(text, grade=grade, table=table)
+        translation = translate(text, grade=grade, table=table,
+                                on_unknown="mark" if mark_unknown else "raise")
     except UntranslatableError as err:
-        raise err.with_hint("the display shows only what the table translates") from None
+        raise err.with_hint("--mark-unknown shows a placeholder cell in their place") from None
     if plot:
         from controller.timeline_plot import check_plot_path
         check_plot_path(plot)
         if model == "slots":
             raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
     display = build_display(config, surface, progress, cache)
-    shown = pages(translation, display.cells_per_line)[:lines]
+    if translation.untranslated and progress:
+        listed = ", ".join(f"{ch!r} at offset {offset}" for offset, ch in translation.untranslated)
+        progress(f"a placeholder cell stands for the untranslated {listed} (--mark-unknown)")
+    every = pages(translation, display.cells_per_line)
+    shown = every[:lines]
+    if len(shown) < len(every) and progress:
+        progress(f"showing {len(shown)} of the text's {len(every)} display lines (--lines); "
+                 "the rest is not shown")
     model = model if model != "auto" else (
         "stepped" if len(shown) <= STEPPED_UP_TO or plot else "slots")
     start = time.perf_counter()
@@ -158,4 +168,5 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
         from controller.timeline_plot import plot_timeline
         plot_timeline(results + ([recovery] if recovery else []), display, plot)
     s = summary(translation, shown, results, recovery, display, model, wall)
+    s["display_lines_of_text"] = len(every)
     return s, text_report(s, results, display)

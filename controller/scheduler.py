@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from cell.dots import dot_name
+
 ON, OFF, UNKNOWN = 1, 0, -1
 
 
@@ -113,7 +115,7 @@ def _why_alone_fails(d, unit, belief, waiting, limits):
     others = waiting.copy()
     others[d] = True
     bad = np.nonzero(_violations(limits.polarity * unit[:, d], belief, others, limits))[0]
-    return f"its coil alone would flip dot {int(bad[0])} by crosstalk"
+    return f"its coil alone would flip {dot_name(int(bad[0]))} by crosstalk"
 
 
 def pack(dots, unit, belief, limits):
@@ -132,7 +134,7 @@ def pack(dots, unit, belief, limits):
         chosen = _fill_slot(order, unit, belief, waiting, limits)
         if not chosen:
             d = order[0]
-            raise SchedulingError(f"dot {d} cannot be written: "
+            raise SchedulingError(f"{dot_name(d)} cannot be written: "
                                   + _why_alone_fails(d, unit, belief, waiting, limits))
         slots.append(chosen)
         waiting[chosen] = False

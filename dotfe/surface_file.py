@@ -16,6 +16,7 @@ Files are replaced atomically: an interrupted write leaves the previous file who
 """
 import hashlib
 import json
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -179,3 +180,36 @@ def _check_structure(path, payload):
         raise SurfaceFileError(f"{path}: its designs do not match its grid")
     if not statuses <= set(STATUSES):
         raise SurfaceFileError(f"{path}: unknown design status {sorted(statuses - set(STATUSES))}")
+    for record in designs:
+        if record["status"] == "done":
+            _check_physics(path, record)
+
+
+# What each stored quantity can physically be (a checksum proves integrity, not sense: a file
+# edited and re-checksummed must still hold a dot). Lists are checked entry by entry; null is
+# "not computed" wherever it is stored.
+POSITIVE = ("critical_pressure_kPa", "height_mid_mm", "height_top_mm",
+            "natural_frequency_Hz")
+NON_NEGATIVE = ("critical_field_on_to_off_mT", "critical_field_off_to_on_mT",
+                "blocking_force_mN", "swept_volume_mm3", "critical_pressure_asymmetric_kPa",
+                "critical_field_on_to_off_asymmetric_mT", "critical_field_off_to_on_asymmetric_mT",
+                "blocking_force_asymmetric_mN", "critical_field_asymmetric_mT",
+                "indentation_travel_mm", "field_path_field_mT")
+
+
+def _check_physics(path, record):
+    def values(key):
+        v = record.get(key)
+        return v if isinstance(v, list) else [v]
+    for keys, ok, what in ((POSITIVE, lambda v: v > 0, "positive"),
+                           (NON_NEGATIVE, lambda v: v >= 0, "zero or positive")):
+        for key in keys:
+            for v in values(key):
+                if v is None:
+                    continue
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
+                        math.isfinite(v) and ok(v)):
+                    raise SurfaceFileError(
+                        f"{path}: design t = {record['thickness_mm']:g} mm, lambda = "
+                        f"{record['prestretch']:g}: {key} = {v!r} is not {what} (physically "
+                        "impossible; was the file edited?)")

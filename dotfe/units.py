@@ -163,9 +163,29 @@ def section_from_mapping(cls, mapping, where=""):
     try:
         obj = cls(**values)
     except (TypeError, ValueError) as err:
-        prefix = where.rstrip(".")
-        raise ConfigError(f"{prefix}: {err}" if prefix else str(err)) from None
+        raise ConfigError(_in_user_terms(cls, mapping, str(err), where)) from None
     return obj
+
+
+def _in_user_terms(cls, mapping, message, where):
+    """A section's rule message (``name: must be ..., got <SI value>``, from ``check``) with
+    the key the user wrote and the value as written, in its unit."""
+    name, _, rest = message.partition(": ")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    if name not in fields or not rest:
+        prefix = where.rstrip(".")
+        return f"{prefix}: {message}" if prefix else message
+    f = fields[name]
+    key = key_of(f)
+    rule, sep, got = rest.rpartition(", got ")
+    if sep and key in mapping:                   # the value as the user wrote it
+        rest = f"{rule}, got {mapping[key]!r}"
+    elif sep and unit_of(f):                     # a default: in the unit users write
+        try:
+            rest = f"{rule}, got {from_si(float(got), unit_of(f)):g} (the default)"
+        except ValueError:
+            pass
+    return f"{where}{key}: {rest}"
 
 
 def section_to_mapping(obj):

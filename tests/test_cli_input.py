@@ -136,3 +136,27 @@ def test_ctrl_c_ends_in_one_line_and_exit_130(monkeypatch, capsys):
     code, err = _run(["type", "abc"], capsys)
     _one_line_error(code, err, expected=130)
     assert "interrupted" in err
+
+
+def test_an_unknown_option_is_hinted_only_with_the_subcommands_own(capsys):
+    """`dot --foo` once suggested `--out`, an option of another subcommand."""
+    code, err = _run(["dot", "--foo"], capsys)
+    _one_line_error(code, err)
+    dot_options = {s for p in [_commands(cli.build_parser())] for path, sub in p
+                   if path == ("dot",) for a in sub._actions for s in a.option_strings}
+    hinted = err.split("did you mean ")[1].rstrip("?)\n") if "did you mean" in err else None
+    assert hinted is None or hinted in dot_options
+    code, err = _run(["type", "abc", "--lins", "2"], capsys)
+    _one_line_error(code, err)
+    assert "did you mean --lines?" in err
+
+
+def test_version_and_the_bare_command(capsys):
+    from importlib import metadata
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out.strip() == f"braille-sim {metadata.version('braille-sim')}"
+    assert cli.main([]) == 2
+    out = capsys.readouterr().out
+    assert out.startswith("usage: braille-sim") and all(c in out for c in cli.SUBCOMMANDS)

@@ -1,6 +1,8 @@
 """API habits: unknown keys and options are refused with a 'did you mean', units are required."""
 import dataclasses
 
+import re
+
 import pytest
 import yaml
 
@@ -57,10 +59,31 @@ def test_bad_keys_are_refused_with_a_hint(tmp_path, section, key, hint):
 def test_unknown_section_and_bad_values(tmp_path):
     with pytest.raises(ConfigError, match="did you mean 'dot'"):
         load_config(_write(tmp_path, {"dots": {}}))
-    with pytest.raises(ConfigError, match="dot: thickness: must be positive"):
+    with pytest.raises(ConfigError, match="dot.thickness_mm: must be positive, got -1$"):
         load_config(_write(tmp_path, {"dot": {"thickness_mm": -1}}))
     with pytest.raises(ConfigError, match="not valid YAML at line"):
         load_config(_write(tmp_path, "dot: [1, 2\n  x: }"))
+
+
+@pytest.mark.parametrize("section, written, said", [
+    ({"cell": {"chamber": {"vacuum_gauge_pressure_kPa": -200}}},
+     "cell.chamber.vacuum_gauge_pressure_kPa", "got -200$"),
+    ({"cell": {"reading": {"finger_force_mN": -50}}}, "cell.reading.finger_force_mN",
+     "got -50$"),
+    ({"cell": {"scatter": {"seed": -1}}}, "cell.scatter.seed", "got -1$"),
+    ({"coils": {"coil": {"inner_radius_mm": -0.3}}}, "coils.coil.inner_radius_mm",
+     "got -0.3$"),
+])
+def test_a_bad_value_is_named_by_key_file_and_the_unit_written(tmp_path, section, written,
+                                                                said):
+    """The message names the file and the key as written, and the value in the user's unit
+    (not the SI value inside: -200 kPa, not -200000.0)."""
+    path = _write(tmp_path, section)
+    with pytest.raises(ConfigError) as err:
+        load_config(path)
+    text = str(err.value)
+    assert text.startswith(f"{path}: {written}: ") and "\n" not in text
+    assert re.search(said, text), text
 
 
 def test_cli_gives_one_line_errors(capsys, tmp_path):

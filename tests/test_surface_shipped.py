@@ -73,3 +73,32 @@ def test_shipped_surface_records_the_fourier_mode_check(shipped):
     assert rec["critical_field_asymmetric_mT"] < rec["critical_field_on_to_off_mT"][2]
     assert shipped.record(0.025, 0.1)["wrinkled"] and not rec["wrinkled"]
     assert "(0.025, 0.1)" in shipped.describe()
+
+
+@pytest.mark.parametrize("key, index, value, what", [
+    ("critical_pressure_kPa", None, -37.2, "is not positive"),
+    ("critical_field_on_to_off_mT", 2, -700.0, "is not zero or positive"),
+    ("blocking_force_mN", 3, "60", "is not zero or positive"),
+    ("height_top_mm", None, 0.0, "is not positive"),
+])
+def test_an_edited_and_rechecksummed_surface_is_refused_for_its_physics(tmp_path, key, index,
+                                                                        value, what, capsys):
+    """The checksum proves integrity, not sense: a file whose P_cr was made negative and its
+    checksum recomputed once gave `design` a write pressure of -19.6 kPa."""
+    import json as json_module
+    from controller.cli import main
+    from dotfe.surface_file import SurfaceFileError, write_surface
+    payload = json_module.loads(default_surface_path().read_text())["payload"]
+    record = next(r for r in payload["designs"] if r["status"] == "done"
+                  and r["thickness_mm"] == 0.175 and r["prestretch"] == 0.15)
+    if index is None:
+        record[key] = value
+    else:
+        record[key][index] = value
+    path = tmp_path / "edited.json"
+    write_surface(path, payload)
+    with pytest.raises(SurfaceFileError, match=f"t = 0.175 mm, lambda = 0.15: {key} = .* {what}"):
+        ResponseSurface.load(path)
+    assert main(["margins", "--surface", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "physically impossible" in err

@@ -12,31 +12,42 @@ SUBCOMMANDS = ("dot", "power", "surface", "design", "margins", "translate", "typ
 
 
 class Parser(argparse.ArgumentParser):
-    """argparse with a 'did you mean' for unknown options and one-line errors."""
+    """argparse with one-line errors ('did you mean' for unknown options: ``main``)."""
 
     def error(self, message):
-        if "unrecognized arguments" in message:
-            known = [s for p in _all_parsers(self) for a in p._actions for s in a.option_strings]
-            bad = message.split(":", 1)[1].split()
-            hints = [difflib.get_close_matches(b.split("=")[0], known, n=1) for b in bad]
-            hint = "".join(f" (did you mean {h[0]}?)" for h in hints if h)
-            message += hint
         self.exit(2, f"braille-sim: error: {message}\n")
 
 
-def _all_parsers(parser):
-    """The parser and its subcommands' parsers (unknown options surface at the top level)."""
-    found = [parser]
+def _subcommand_parser(parser, name):
     for action in parser._actions:
         if isinstance(action, argparse._SubParsersAction):
-            for sub in action.choices.values():
-                found += _all_parsers(sub)
-    return found
+            return action.choices.get(name, parser)
+    return parser
+
+
+def _unknown_options(parser, args, extras):
+    """The one-line error for options the subcommand does not have, with the closest of its
+    own as a hint (never one that only another subcommand has)."""
+    sub = _subcommand_parser(parser, args.command)
+    known = [s for a in sub._actions for s in a.option_strings]
+    hints = [difflib.get_close_matches(b.split("=")[0], known, n=1) for b in extras
+             if b.startswith("-")]
+    hint = "".join(f" (did you mean {h[0]}?)" for h in hints if h)
+    sub.error(f"unrecognized arguments: {' '.join(extras)}{hint}")
+
+
+def _version():
+    from importlib import metadata
+    try:
+        return metadata.version("braille-sim")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"
 
 
 def build_parser():
     parser = Parser(prog="braille-sim", description="Simulator of a refreshable braille display "
                     "made of bistable hard-magnetic elastomer shells.")
+    parser.add_argument("--version", action="version", version=f"braille-sim {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     for name in SUBCOMMANDS:
         importlib.import_module(f"controller.cli.{name}").register(sub)
@@ -45,10 +56,20 @@ def build_parser():
 
 def main(argv=None):
     parser = build_parser()
-    args = parser.parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if not argv:                               # the bare command: what it can do
+        parser.print_help()
+        return 2
+    args, extras = parser.parse_known_args(argv)
+    if extras:
+        _unknown_options(parser, args, extras)
     from dotfe.units import ConfigError
     try:
         return args.run(args)
+    except BrokenPipeError:          # `braille-sim ... | head`: the reader left; no complaint
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     except (ConfigError, ValueError, OSError, RuntimeError) as err:  # incl. ContinuationFailure
         print(f"braille-sim: error: {err}", file=sys.stderr)
         return 2

@@ -3,6 +3,7 @@ firmware's refresh plan, and the verified outcome of every refresh a reader woul
 import argparse
 import json
 import sys
+import unicodedata
 from pathlib import Path
 
 from controller.cli.common import add_config, add_no_cache, number, output_file, say
@@ -25,6 +26,8 @@ def register(sub):
                    f"(fast); auto: stepped up to {STEPPED_UP_TO} refreshes")
     p.add_argument("--power-loss-ms", type=_not_negative, metavar="T", help="cut the power T "
                    "ms into the first refresh, then power up and recover")
+    p.add_argument("--mark-unknown", action="store_true", help="show a placeholder cell for "
+                   "characters the table cannot translate (named on stderr) instead of failing")
     add_config(p)
     add_no_cache(p)
     p.add_argument("--surface", metavar="FILE", help="response surface (default: the shipped one)")
@@ -43,7 +46,8 @@ def _not_negative(text):
 
 
 def _text(args):
-    """The text to show: the argument, standard input ('-') or --file."""
+    """The text to show: the argument, standard input ('-') or --file (UTF-8, a byte-order
+    mark at its start dropped), without invisible format characters (``_visible``)."""
     if (args.text is None) == (args.file is None):
         raise ValueError("give the text or --file FILE (one of them)")
     if args.file:
@@ -51,10 +55,30 @@ def _text(args):
         if not path.is_file():
             raise ValueError(f"{args.file}: no such file")
         try:
-            return path.read_text(encoding="utf-8").rstrip("\n")
+            text = path.read_text(encoding="utf-8-sig").rstrip("\n")
         except UnicodeDecodeError as err:
             raise ValueError(f"{args.file}: not UTF-8 text (byte {err.start})") from None
-    return sys.stdin.read().rstrip("\n") if args.text == "-" else args.text
+    else:
+        text = sys.stdin.read().rstrip("\n") if args.text == "-" else args.text
+    text = _visible(text)
+    if not text.strip():
+        raise ValueError("the text is empty: nothing to show")
+    return text
+
+
+def _visible(text):
+    """``text`` without Unicode format characters (category Cf: zero-width space and joiners,
+    the soft hyphen, a byte-order mark): they draw nothing, and braille has no cell for them.
+    Saying so on stderr, once per kind."""
+    dropped = {}
+    for c in text:
+        if unicodedata.category(c) == "Cf":
+            dropped[c] = dropped.get(c, 0) + 1
+    for c, n in dropped.items():
+        name = unicodedata.name(c, "format character")
+        print(f"  ... dropped {n} x U+{ord(c):04X} ({name.lower()}): it draws nothing and "
+              "has no braille cell", file=sys.stderr)
+    return "".join(c for c in text if c not in dropped)
 
 
 def run(args):
@@ -67,7 +91,8 @@ def run(args):
                                 lines=args.lines, model=args.model,
                                 power_loss_ms=args.power_loss_ms, config=args.config,
                                 surface=args.surface, plot=args.plot,
-                                progress=say, cache=not args.no_cache)
+                                progress=say, cache=not args.no_cache,
+                                mark_unknown=args.mark_unknown)
     if args.json:
         print(json.dumps(summary, ensure_ascii=False))
     else:
