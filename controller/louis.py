@@ -10,6 +10,7 @@ import ctypes
 import ctypes.util
 import difflib
 import os
+import re
 
 from controller.braille import ALL_SIX_DOTS, UNICODE_BRAILLE_BASE, UNICODE_BRAILLE_LAST
 from controller.ueb_tables import UNKNOWN_PLACEHOLDER
@@ -20,6 +21,8 @@ TABLE_EXTENSIONS = (".ctb", ".utb", ".tbl", ".cti", ".uti", ".dis")
 INSTALL_HINT = ("install Debian's liblouis20 and liblouis-data "
                 "(apt-get install liblouis20 liblouis-data) for --grade 2 and --table")
 
+_ESCAPE = re.compile(r"\\(x[0-9a-fA-F]{4}|y[0-9a-fA-F]{5}|z[0-9a-fA-F]{8}|.)", re.DOTALL)
+_ESCAPED_CHARS = {"e": "\x1b", "f": "\f", "n": "\n", "r": "\r", "s": " ", "t": "\t", "v": "\v"}
 _LIBRARY = None                     # the loaded library; tests reset it to simulate absence
 _UNDEFINED_CACHE = {}               # (table path, char) -> True when the table lacks the char
 _log_messages = []
@@ -66,6 +69,17 @@ def library():
                                f"newer is needed): {INSTALL_HINT}")
     _LIBRARY = lib
     return lib
+
+
+def missing_reason():
+    """None when liblouis and its UEB tables load, else why not (for the tests' needs_library
+    marker, like coils.spice.ngspice_missing_reason)."""
+    try:
+        library()
+        find_table("en-ueb-g2.ctb")
+    except (LouisUnavailable, TableNotFound) as err:
+        return str(err)
+    return None
 
 
 def version() -> str:
@@ -182,3 +196,32 @@ def translate_line(path: str, line: str):
             cells.append(ord(UNKNOWN_PLACEHOLDER) - UNICODE_BRAILLE_BASE)
             cell_sources.append(source)
     return cells, cell_sources, sorted(unknowns.values())
+
+
+def unescape(text: str) -> str:
+    """A string as liblouis reads its tables and test files: \\\\ is a backslash, \\s a space,
+    \\xhhhh (\\yhhhhh, \\zhhhhhhhh) a character by its code, any other escaped character is
+    itself (liblouis's parseChars)."""
+    def replace(match):
+        code = match.group(1)
+        return chr(int(code[1:], 16)) if len(code) > 1 else _ESCAPED_CHARS.get(code, code)
+    return _ESCAPE.sub(replace, text)
+
+
+def display_table(name: str) -> dict:
+    """{character: cell} of a liblouis display table (.dis) such as text_nabcc.dis; a cell may
+    use dots 7-8 (bit 6-7), as liblouis's 8-dot displays do."""
+    cells = {}
+    with open(find_table(name), encoding="utf-8") as handle:
+        for line in handle:
+            fields = line.split()
+            if len(fields) >= 3 and fields[0] == "display":
+                dot_numbers = "" if fields[2] == "0" else fields[2]
+                cells[unescape(fields[1])] = sum(1 << (int(d) - 1) for d in dot_numbers)
+    return cells
+
+
+def translate_to_display(path: str, text: str) -> str:
+    """liblouis's own output for text, in the characters of the table's display table, as its
+    test harness (lou_checkyaml) compares it: no dotsIO, no 6-dot check, no placeholders."""
+    return _translate(path, text, 0)[0] if text else ""

@@ -109,3 +109,42 @@ def _louis_translator(table):
     louis.check_table(path)
     name = f"{path.rsplit('/', 1)[-1]} (liblouis {louis.version()})"
     return (lambda line: louis.translate_line(path, line)), name
+
+
+CHECK_TABLE = "en-ueb-g1.ctb"       # what `translate --check` compares the built-in grade 1 with
+
+
+@dataclass(frozen=True)
+class LineDifference:
+    """One line where the built-in grade 1 and liblouis's table give different braille."""
+    line: int                    # 1-based
+    text: str                    # the print line
+    ours: Translation
+    theirs: Translation
+    differing: list              # (0-based offset in the line, char) whose braille differs
+
+
+def compare_with_liblouis(text: str, table: str = CHECK_TABLE):
+    """(liblouis table name, [LineDifference]) for the lines of text whose built-in grade 1
+    braille differs from liblouis's `table`. Untranslatable characters are marked on both
+    sides, so they count as differences only when one side knows them."""
+    differences, theirs_name = [], ""
+    for number, line in enumerate(text.split("\n"), start=1):
+        line = line[:-1] if line.endswith("\r") else line
+        ours = translate(line, on_unknown="mark")
+        theirs = translate(line, table=table, on_unknown="mark")
+        theirs_name = theirs.table
+        if ours.cells != theirs.cells:
+            by_ours, by_theirs = _cells_by_source(ours), _cells_by_source(theirs)
+            offsets = sorted(set(by_ours) | set(by_theirs))
+            differing = [(o, line[o]) for o in offsets if by_ours.get(o) != by_theirs.get(o)]
+            differences.append(LineDifference(number, line, ours, theirs, differing))
+    return theirs_name, differences
+
+
+def _cells_by_source(translation):
+    """{offset of a print character: the cells that stand for it}."""
+    cells = {}
+    for cell, offset in zip(translation.cells, translation.source):
+        cells.setdefault(offset, []).append(cell)
+    return cells

@@ -1,9 +1,16 @@
 """Built-in Unified English Braille, uncontracted (grade 1): one line of print to 6-dot cells.
 
 Rules followed, from The Rules of Unified English Braille, 2nd ed., ICEB 2013 (symbols and
-their sources are in controller/ueb_tables.py):
+their sources are in controller/ueb_tables.py and, for the general and technical symbols of
+UEB Section 3 and the Guidelines for Technical Material, controller/ueb_symbols.py):
   §4.1  letters a-z.  §4.2  accented letters: the modifier precedes its letter; a capital
-        indicator precedes the modifier.
+        indicator precedes the modifier; letters with a stroke (ø, đ) likewise.  §4.3  a
+        ligature (æ) is its two letters with ⠘⠖ between; a capital one takes ⠠ on each.
+        §4.4, §4.5  eng, schwa, Greek letters and the other letters of ueb_tables, capitalised
+        like any letter.
+  §3    general symbols; a symbol with a line through it (≠, ∉) is the symbol then ⠈⠱.
+  Tech §6.1  a vulgar fraction (½) is a simple numeric fraction ⠼⠁⠌⠃, with its own ⠼ after a
+        whole number (3½, Tech §6.2); the fraction slash ⁄ between digits likewise.
   §6.2  ⠼ before a digit; comma and period inside a number stay in numeric mode (1,234;
         3.5); a number that begins with a period or comma takes ⠼ before it (.7) unless a
         letter or digit comes just before (x.5, No.16 keep the full stop as punctuation).
@@ -16,8 +23,9 @@ their sources are in controller/ueb_tables.py):
         or a period or comma in numeric mode (3b, 4.b); not before k-z (3rd) nor before a
         capital, whose indicator ends numeric mode (3B).
   §7    punctuation; the non-directional ASCII " becomes the opening or closing nonspecific
-        quotation mark (§7.6) by position; ’ is a closing single quote only after an open ‘
-        and when no letter follows, otherwise an apostrophe; a straight ' is an apostrophe.
+        quotation mark (§7.6) by position, the nondirectional ⠠⠶ when spaced on both sides;
+        ’ is a closing single quote after an open ‘ when no letter follows, or when spaced
+        on both sides, otherwise an apostrophe; a straight ' is an apostrophe.
         A tab or no-break space is a blank cell, like a space.
   §8.3  ⠠ before a single capital.  §8.4  ⠠⠠ before two or more capitals of a
         letters-sequence, ended by any non-letter (ANGLO-SAXON, DON'T).  §8.6  ⠠⠄ when lower
@@ -29,21 +37,26 @@ Not implemented (documented limits): contractions (grade 2: use liblouis); §5.7
 grade 1 indicators that only prevent a contracted reading (standing-alone letters, "a;b"),
 which uncontracted braille does not need; grade 1 word and passage indicators (§5.3-5.4);
 §6.6 numeric space beyond thousands grouping (in "16 00", a phone number or an ISBN the space
-stays a space and the next group takes ⠼: telling them from two numbers needs a human); vulgar
-fractions, superscripts and subscripts, typeforms (§9), arrows, shapes, Greek letters,
-ligatures; a capitals passage never spans lines (each line is its own text element).
+stays a space and the next group takes ⠼: telling them from two numbers needs a human);
+superscripts and subscripts (§3.24), typeforms (§9: the translator takes no emphasis), general
+fractions and the rest of technical notation; a capitals passage never spans lines (each line
+is its own text element).
 """
 import re
 import unicodedata
+from collections import ChainMap
 from dataclasses import dataclass, field
 
+from controller import ueb_symbols as S
 from controller import ueb_tables as T
 from controller.braille import EightDotError, cell_of_unicode, from_unicode, is_unicode_braille
 
 TABLE_NAME = "UEB grade 1 (built in)"
 LETTER, DIGIT, SPACE, MARK, BRAILLE, UNKNOWN = "letter", "digit", "space", "mark", "braille", "?"
-_DIGIT_LETTERS = set("abcdefghij")        # the letters that read as digits in numeric mode
 _GROUPED_NUMBER = re.compile(r"(?<![\d.,])\d{1,3}(?: \d{3})+(?!\d)")    # "4 500 000"
+_VULGAR_FRACTION = re.compile(r"[0-9]+\u2044[0-9]+")     # the compatibility form of ½, ⅒
+_SIGNS = ChainMap(T.PUNCTUATION, T.SYMBOLS, *S.TABLES)      # print symbols that are no letters
+_DIGIT_CELLS = set(T.DIGITS.values())       # a-j: read as digits in numeric mode
 
 
 @dataclass
@@ -54,8 +67,10 @@ class _Symbol:
     char: str
     parts: list = field(default_factory=list)  # (braille string, offset): modifiers, then letter
     upper: bool = False
-    role: str = ""                             # "open", "close", or "point" (. and ,)
-    reason: str = ""                           # why an UNKNOWN symbol has no braille
+    role: str = ""                 # "open", "close", "point" (. and ,), "fraction line"...
+    reason: str = ""               # why an UNKNOWN symbol has no braille
+    body_at: int = 0               # a letter's modifiers are parts[:body_at]
+    capital_again: list = field(default_factory=list)  # parts a capital ⠠ repeats before (Æ)
 
 
 def translate_line(line: str):
@@ -73,8 +88,7 @@ def _classify(line):
     for pos, ch in enumerate(line):
         prev = line[pos - 1] if pos else ""
         after_char = line[pos + 1] if pos + 1 < len(line) else ""
-        if ch in T.MODIFIERS and symbols and symbols[-1].kind == LETTER:
-            symbols[-1].parts.insert(-1, (T.MODIFIERS[ch], pos))  # a combining mark
+        if symbols and _attach_combining_mark(symbols[-1], ch, pos):
             continue
         sym = _Symbol(MARK, pos, ch)
         if pos in numeric_spaces:
@@ -84,26 +98,71 @@ def _classify(line):
             sym.parts = [("⠀", pos)]
         elif ch in T.DIGITS:
             sym.kind, sym.parts = DIGIT, [(T.DIGITS[ch], pos)]
+        elif _VULGAR_FRACTION.fullmatch(unicodedata.normalize("NFKD", ch)):
+            symbols += _fraction_symbols(ch, pos)
+            continue
+        elif ch == T.FRACTION_SLASH:
+            sym.role, sym.parts = "fraction line", [(T.SIMPLE_FRACTION_LINE, pos)]
         elif is_unicode_braille(ch):
             _classify_braille(sym)
-        elif ch == '"':
-            opening = prev == "" or prev in T.SPACES or prev in T.OPENERS or prev in "-\u2013\u2014/"
-            sym.role = "open" if opening else "close"
-            sym.parts = [(T.OPENING_DOUBLE_QUOTE if opening else T.CLOSING_DOUBLE_QUOTE, pos)]
-        elif ch == "\u2019":
-            closing = open_single > 0 and not after_char.isalpha()
-            open_single -= closing
-            sym.role = "close" if closing else ""
-            sym.parts = [(T.CLOSING_SINGLE_QUOTE if closing else T.APOSTROPHE, pos)]
-        elif ch in T.PUNCTUATION or ch in T.SYMBOLS:
+        elif ch in ('"', "\u2019"):
+            open_single = _classify_quote(sym, prev, after_char, open_single)
+        elif ch in _SIGNS:
             open_single += ch == "\u2018"
             sym.role = ("open" if ch in T.OPENERS else "close" if ch in T.CLOSERS
                         else "point" if ch in ".," else "")
-            sym.parts = [(T.PUNCTUATION.get(ch) or T.SYMBOLS[ch], pos)]
+            sym.parts = [(_SIGNS[ch], pos)]
         else:
             _classify_letter(sym)
         symbols.append(sym)
     return symbols
+
+
+def _attach_combining_mark(last, ch, pos):
+    """Whether ch, a combining mark, belongs to the symbol before it: a modifier goes before
+    its letter (UEB §4.2.1), a negating line after its symbol (≠ is = and U+0338)."""
+    if ch in T.MODIFIERS and last.kind == LETTER:
+        last.parts.insert(last.body_at, (T.MODIFIERS[ch], pos))
+        last.body_at += 1
+        last.capital_again = [i + 1 for i in last.capital_again]
+        return True
+    if ch in S.NEGATING_MARKS and last.kind == MARK and last.parts:
+        last.parts.append((S.NEGATION, pos))
+        return True
+    return False
+
+
+def _fraction_symbols(ch, pos):
+    """A vulgar fraction (½) as its digits and fraction line (Tech §6.1); the first digit
+    starts a number of its own, also after a whole number (3½, Tech §6.2)."""
+    symbols = []
+    for k, part in enumerate(unicodedata.normalize("NFKD", ch)):
+        if part == T.FRACTION_SLASH:
+            symbols.append(_Symbol(MARK, pos, ch, [(T.SIMPLE_FRACTION_LINE, pos)],
+                                   role="fraction line"))
+        else:
+            symbols.append(_Symbol(DIGIT, pos, ch, [(T.DIGITS[part], pos)],
+                                   role="fraction start" if k == 0 else ""))
+    return symbols
+
+
+def _classify_quote(sym, prev, after_char, open_single):
+    """The ASCII double quote and ’ by position (UEB §7.6); returns the open ‘ count. Standing
+    alone (nothing but spaces either side) they neither open nor close: the nondirectional "
+    and the closing single quote; ’ elsewhere closes an open ‘ unless a letter follows, else
+    it is an apostrophe."""
+    pos = sym.pos
+    alone = prev in T.SPACES | {""} and after_char in T.SPACES | {""}
+    if sym.char == '"':
+        opening = prev == "" or prev in T.SPACES or prev in T.OPENERS or prev in "-\u2013\u2014/"
+        sym.role = "" if alone else "open" if opening else "close"
+        sym.parts = [(T.NONDIRECTIONAL_DOUBLE_QUOTE if alone else
+                      T.OPENING_DOUBLE_QUOTE if opening else T.CLOSING_DOUBLE_QUOTE, pos)]
+        return open_single
+    closing = alone or (open_single > 0 and not after_char.isalpha())
+    sym.role = "close" if closing else ""
+    sym.parts = [(T.CLOSING_SINGLE_QUOTE if closing else T.APOSTROPHE, pos)]
+    return max(open_single - closing, 0)
 
 
 def _classify_braille(sym):
@@ -115,13 +174,38 @@ def _classify_braille(sym):
     sym.kind, sym.parts = BRAILLE, [(sym.char, sym.pos)]
 
 
+def _letter_body(lower):
+    """The braille of a lower-case letter, one string per letter it is written with (two for
+    a ligature, UEB §4.3); None when it is no letter the tables know."""
+    if lower in T.LETTERS:
+        return [T.LETTERS[lower]]
+    if lower in T.OTHER_LETTERS:
+        return [T.OTHER_LETTERS[lower]]
+    if lower in T.GREEK_LETTERS:
+        return [T.GREEK_LETTER_INDICATOR + T.GREEK_LETTERS[lower]]
+    if lower in T.LIGATURES:
+        first, second = T.LIGATURES[lower]
+        return [T.LETTERS[first], T.LIGATURE_INDICATOR + T.LETTERS[second]]
+    return None
+
+
 def _classify_letter(sym):
-    """A letter of a-z, possibly accented (decomposed into letter and modifiers), or unknown."""
+    """A letter (possibly accented: decomposed into letter and modifiers), a symbol known in
+    a decomposed form (≠, 〈), or unknown."""
     base, *marks = unicodedata.normalize("NFD", sym.char)
-    if base.isascii() and base.isalpha() and all(m in T.MODIFIERS for m in marks):
+    lower = base.lower()
+    if lower in T.STROKED_LETTERS:
+        lower, stroke = T.STROKED_LETTERS[lower]
+        marks.insert(0, stroke)
+    body = _letter_body(lower)
+    if body is not None and all(m in T.MODIFIERS for m in marks):
         sym.kind, sym.upper = LETTER, base.isupper()
         sym.parts = [(T.MODIFIERS[m], sym.pos) for m in marks]
-        sym.parts.append((T.LETTERS[base.lower()], sym.pos))
+        sym.body_at = len(sym.parts)
+        sym.capital_again = [len(sym.parts) + k for k in range(1, len(body))]
+        sym.parts += [(braille, sym.pos) for braille in body]
+    elif base in _SIGNS and all(m in S.NEGATING_MARKS for m in marks):
+        sym.parts = [(_SIGNS[base], sym.pos)] + [(S.NEGATION, sym.pos)] * len(marks)
     else:
         sym.kind = UNKNOWN
 
@@ -225,11 +309,10 @@ def _emit(symbols, before, after):
 
     for i, sym in enumerate(symbols):
         prefix = before.get(i, "")
-        if sym.kind == LETTER and numeric and not prefix and len(sym.parts) == 1 \
-                and sym.char.lower() in _DIGIT_LETTERS:
+        if sym.kind == LETTER and numeric and not prefix and sym.parts[0][0][0] in _DIGIT_CELLS:
             put(T.GRADE_1_SYMBOL_INDICATOR, sym.pos)
         put(prefix, sym.pos)
-        if sym.kind == DIGIT and not numeric:
+        if sym.kind == DIGIT and (not numeric or sym.role == "fraction start"):
             put(T.NUMERIC_INDICATOR, sym.pos)
         elif sym.role == "point" and not numeric and _starts_number(symbols, i):
             put(T.NUMERIC_INDICATOR, sym.pos)
@@ -237,9 +320,12 @@ def _emit(symbols, before, after):
         if sym.kind == UNKNOWN:
             unknowns.append((sym.pos, sym.char, sym.reason))
             put(T.UNKNOWN_PLACEHOLDER, sym.pos)
-        for braille, pos in sym.parts:
+        for k, (braille, pos) in enumerate(sym.parts):
+            if k in sym.capital_again and prefix == T.CAPITAL_LETTER_INDICATOR:
+                put(prefix, pos)            # each letter of a capital ligature (UEB §4.3)
             put(braille, pos)
-        continues = sym.kind == DIGIT or (sym.role in ("point", "numeric space") and numeric)
+        continues = sym.kind == DIGIT or (
+            sym.role in ("point", "numeric space", "fraction line") and numeric)
         numeric = continues and i not in after
         put(after.get(i, ""), sym.pos)
     return cells, sources, unknowns

@@ -1,9 +1,13 @@
 """Unified English Braille symbols as data, for the built-in uncontracted (grade 1) translator.
 
 Source of every entry: The Rules of Unified English Braille, Second Edition 2013, International
-Council on English Braille (ICEB), cited below as "UEB §n" (section of the Rules). Each symbol
-is written as Unicode braille, whose dots can be read off directly (⠠ is dot 6, ⠤ dots 3-6).
-All of these symbols were also compared with liblouis 3.24's en-ueb-g1.ctb on this project's
+Council on English Braille (ICEB), cited below as "UEB §n" (section of the Rules); "Tech §n" is
+the ICEB's Guidelines for Technical Material (2008, updated 2014); a few letters and signs the
+Rules do not list are as the ICEB symbols list gives them, which liblouis's
+en-ueb-symbols_harness.yaml quotes (tests/test_ueb_harness.py runs every case of it). Each
+symbol is written as Unicode braille, whose dots can be read off directly (⠠ is dot 6, ⠤ dots
+3-6). The general and technical symbols of UEB Section 3 are in controller/ueb_symbols.py.
+These symbols were also compared with liblouis 3.24's en-ueb-g1.ctb on this project's
 development machine (tests/test_louis.py keeps that comparison running where liblouis is).
 """
 
@@ -53,9 +57,12 @@ PUNCTUATION = {
     "\u2018": "⠠⠦",    # ‘ opening single quotation mark, UEB §7.6
     "\u00ab": "⠸⠦",    # « opening angle quotation mark (guillemet), UEB §7.6
     "\u00bb": "⠸⠴",    # » closing angle quotation mark, UEB §7.6
+    "\u00a1": "⠘⠰⠖",   # ¡ inverted exclamation mark, UEB §7 (ICEB symbols list)
+    "\u00bf": "⠘⠰⠦",   # ¿ inverted question mark
 }
 OPENING_DOUBLE_QUOTE = "⠦"           # UEB §7.6, for an ASCII " that opens a quotation
 CLOSING_DOUBLE_QUOTE = "⠴"           # UEB §7.6, for an ASCII " that closes one
+NONDIRECTIONAL_DOUBLE_QUOTE = "⠠⠶"   # UEB §7.6, for an ASCII " spaced on both sides
 CLOSING_SINGLE_QUOTE = "⠠⠴"          # UEB §7.6, for ’ closing a ‘ (else ’ is an apostrophe)
 APOSTROPHE = "⠄"                     # UEB §7
 
@@ -108,7 +115,71 @@ MODIFIERS = {
     "\u030a": "⠘⠫",    # ring
     "\u030c": "⠘⠬",    # caron (háček)
     "\u0327": "⠘⠯",    # cedilla
+    "\u0335": "⠈⠒",    # short stroke overlay: horizontal stroke
+    "\u0336": "⠈⠒",    # long stroke overlay: horizontal stroke
+    "\u0337": "⠈⠡",    # short solidus overlay: diagonal stroke
+    "\u0338": "⠈⠡",    # long solidus overlay: diagonal stroke
 }
+
+# UEB §4.2: letters with a stroke have no Unicode decomposition; this table gives one, into
+# the letter and the stroke (horizontal U+0335, ⠈⠒, or diagonal U+0337, ⠈⠡, as the glyph's
+# stroke lies). Keys are lower case; a capital is looked up by its lower-case form.
+STROKED_LETTERS = {
+    "\u0111": "d\u0335",   # đ
+    "\u0127": "h\u0335",   # ħ
+    "\u0167": "t\u0335",   # ŧ
+    "\u0180": "b\u0335",   # ƀ
+    "\u0268": "i\u0335",   # ɨ (capital Ɨ)
+    "\u01b6": "z\u0335",   # ƶ
+    "\u01e5": "g\u0335",   # ǥ
+    "\u0249": "j\u0335",   # ɉ
+    "\u024d": "r\u0335",   # ɍ
+    "\u024f": "y\u0335",   # ɏ
+    "\u1d7d": "p\u0335",   # ᵽ (capital Ᵽ)
+    "\ua741": "k\u0335",   # ꝁ
+    "\ua751": "p\u0335",   # ꝑ p with stroke through descender
+    "\ua757": "q\u0335",   # ꝗ q with stroke through descender
+    "\ua799": "f\u0335",   # ꞙ
+    "\u00f8": "o\u0337",   # ø
+    "\u0142": "l\u0337",   # ł
+    "\u2c65": "a\u0337",   # ⱥ (capital Ⱥ)
+    "\u023c": "c\u0337",   # ȼ
+    "\u2c66": "t\u0337",   # ⱦ (capital Ⱦ)
+    "\u0247": "e\u0337",   # ɇ
+    "\ua743": "k\u0337",   # ꝃ
+    "\ua759": "q\u0337",   # ꝙ
+    "\ua75f": "v\u0337",   # ꝟ
+}
+
+# UEB §4.3: a ligature is its two letters with the ligature indicator ⠘⠖ between them; a
+# capital ligature (Æ) takes a capital indicator on each letter (⠠⠁⠠⠘⠖⠑, ICEB symbols list).
+LIGATURE_INDICATOR = "⠘⠖"
+LIGATURES = {"\u00e6": "ae", "\u0153": "oe", "\u0133": "ij"}      # æ œ ĳ
+
+# Letters outside the English alphabet that are signs of their own (lower case; a capital
+# takes ⠠ before the sign): UEB §4.4 eng and schwa; sharp s and the Old English letters as the
+# ICEB symbols list gives them.
+OTHER_LETTERS = {
+    "\u014b": "⠘⠝",     # ŋ eng, UEB §4.4
+    "\u0259": "⠸⠢",     # ə schwa (capital Ə), UEB §4.4
+    "\u00df": "⠨⠮",     # ß sharp s (capital ẞ)
+    "\u00f0": "⠼⠫",     # ð eth
+    "\u00fe": "⠼⠮",     # þ thorn
+    "\u01bf": "⠼⠺",     # ƿ wynn (capital Ƿ)
+    "\u021d": "⠼⠽",     # ȝ yogh
+}
+
+# UEB §4.5: Greek letters, the Greek letter indicator ⠨ then the letter's cell. Final sigma is
+# sigma. A capital takes ⠠ before the indicator; accents (tonos) come through MODIFIERS.
+GREEK_LETTER_INDICATOR = "⠨"
+GREEK_LETTERS = dict(zip("αβγδεζηθικλμνξοπρςστυφχψω",
+                         "⠁⠃⠛⠙⠑⠵⠱⠹⠊⠅⠇⠍⠝⠭⠕⠏⠗⠎⠎⠞⠥⠋⠯⠽⠺"))
+
+# Tech §6.1 (simple numeric fractions): numerator, ⠌, denominator under one numeric indicator.
+# A vulgar fraction character (½) is read through its Unicode compatibility form (1⁄2); a
+# fraction after a whole number takes its own numeric indicator (mixed number, Tech §6.2).
+SIMPLE_FRACTION_LINE = "⠌"
+FRACTION_SLASH = "\u2044"
 
 # Characters that open or close a bracketed or quoted stretch: a capitals passage that starts
 # inside one ends before its closing mark, so that indicators nest (UEB §8.6.2).

@@ -11,18 +11,8 @@ from controller.braille import NORTH_AMERICAN_BRAILLE_ASCII, from_unicode
 from controller.translate import UntranslatableError, translate
 
 
-def _louis_missing_reason():
-    """None when liblouis and its tables load, else why not."""
-    try:
-        louis.library()
-        louis.find_table("en-ueb-g2.ctb")
-    except (louis.LouisUnavailable, louis.TableNotFound) as err:
-        return str(err)
-    return None
-
-
 # skipped where liblouis is missing, a failure under CI=true (tests/conftest.py)
-needs_louis = pytest.mark.needs_library("liblouis", _louis_missing_reason())
+needs_louis = pytest.mark.needs_library("liblouis", louis.missing_reason())
 
 
 @needs_louis
@@ -63,6 +53,9 @@ AGREEING = [
     "CAUTION: WET PAINT!", "IT'S A HOAX! (APRIL FOOL!)", "x.5 .7 ,7", "[a] {b} <c>",
     "a/b a\\b", "it\u2019s \u2018quoted\u2019", "2+2=4", "#1 * 3", "unSELFish", "1er 2d 3m",
     "$.50", "4 500 000", "\u00a9 \u00ae \u2122 \u00b0 \u2020 \u2021 \u2022 \u00a7 \u00b6",
+    "caf\u00e9 au lait, \u00bd cup, \u00b15 \u00b0C", "3\u00bd cups", "\u00c6tna \u0152DIPUS",
+    "\u00d8resund stra\u00dfe \u0141\u00d3D\u0179", "\u03b1 + \u03b2 = \u03a3",
+    "x \u2260 y, x \u2209 A", "I \u2019 you", "\u00bfQu\u00e9? \u00a1S\u00ed!", "E\u266d 10\u00a2",
 ]
 
 # Where they differ, and why ours is kept (each "ours" is asserted in test_translate.py too):
@@ -80,6 +73,18 @@ DIFFERING = {
     # liblouis applies Rules §7.1.3 (⠰ before punctuation that could be read as a contraction,
     # here the groupsigns bb and cc); in uncontracted braille nothing is read as a contraction
     "a;b a:b": "⠁⠆⠃⠀⠁⠒⠃",
+    # the same for the arrows (Rules §3.2): liblouis writes ⠰ before the arrow indicator ⠳,
+    # which guards against reading ⠳ as the contraction "ou" (§5.7)
+    "\u2192 \u2190": "⠳⠕⠀⠳⠪",
+    # Rules §6.5: a-j after a digit takes ⠰, also after the digits of a fraction or before a
+    # ligature that begins with a-j; liblouis omits it (⠼⠁⠁ would read 11)
+    "\u00bda 1\u00e6": "⠼⠁⠌⠃⠰⠁⠀⠼⠁⠰⠁⠘⠖⠑",
+    # Tech §6.1: the fraction slash between digits is the simple fraction line; liblouis has
+    # no braille for U+2044
+    "1\u20442": "⠼⠁⠌⠃",
+    # Rules §7.6: a " with spaces on both sides neither opens nor closes a quotation: the
+    # nondirectional mark; liblouis takes it as opening
+    'say " here': "⠎⠁⠽⠀⠠⠶⠀⠓⠑⠗⠑",
 }
 
 
@@ -94,7 +99,7 @@ def test_builtin_grade_1_agrees_with_liblouis(text):
 def test_known_differences_from_liblouis(text, ours):
     assert translate(text).unicode == ours
     # if liblouis ever agrees, move the sentence to AGREEING
-    assert translate(text, table="en-ueb-g1.ctb").unicode != ours
+    assert translate(text, table="en-ueb-g1.ctb", on_unknown="mark").unicode != ours
 
 
 @needs_louis
@@ -129,17 +134,19 @@ def test_eight_dot_output_is_refused():
 
 @needs_louis
 def test_brf_table_is_liblouis_en_us_brf():
-    path = os.path.join(louis.DEFAULT_TABLES_DIR, "en-us-brf.dis")
-    theirs = {}
-    with open(path, encoding="utf-8") as handle:
-        for line in handle:
-            fields = line.split()
-            if len(fields) == 3 and fields[0] == "display":
-                char = " " if fields[1] == "\\s" else fields[1].replace("\\\\", "\\")
-                pattern = 0 if fields[2] == "0" else sum(1 << (int(d) - 1) for d in fields[2])
-                theirs[pattern] = char
+    theirs = {cell: char for char, cell in louis.display_table("en-us-brf.dis").items()}
     assert len(theirs) == 64
     assert all(NORTH_AMERICAN_BRAILLE_ASCII[p] == ch for p, ch in theirs.items()), theirs
+
+
+@needs_louis
+def test_display_tables_and_escapes_read_as_liblouis_reads_them():
+    assert louis.unescape(r"a\\b\sc\x2019\t") == "a\\b c\u2019\t"
+    assert louis.unescape(r"\x20 \q") == "x20 q"     # too short for \xhhhh: the x itself
+    nabcc = louis.display_table("text_nabcc.dis")
+    assert nabcc["a"] == 1 and nabcc[" "] == 0 and nabcc["`"] == 0x08 and nabcc["A"] == 0x41
+    path = louis.find_table("en-ueb-g2.ctb")
+    assert louis.translate_to_display(path, "Hello, world! AT&T") == ",hello1 _w6 ,,at`&,t"
 
 
 def test_unavailable_library_says_what_to_install(monkeypatch):

@@ -9,15 +9,20 @@ examples whose transcription uses no contraction (identical in uncontracted brai
 "uncontracted" marks ones rewritten here without contractions, with the same indicators.
 """
 import argparse
+import ctypes.util
 import json
 import sys
 
 import pytest
 
+from controller import louis
 from controller.cli import translate as translate_cmd
 from controller.braille import (EightDotError, NORTH_AMERICAN_BRAILLE_ASCII, cell, dots,
                                 from_brf, from_unicode, to_brf, to_unicode)
 from controller.translate import Translation, UntranslatableError, translate
+
+# skipped where liblouis is missing, a failure under CI=true (tests/conftest.py)
+needs_louis = pytest.mark.needs_library("liblouis", louis.missing_reason())
 
 RULES_EXAMPLES = [
     # numbers: Rules §6.2.1 p.60 (same)
@@ -92,6 +97,36 @@ def test_hello_world_in_unicode_and_brf():
 ])
 def test_uncontracted_ueb(text, braille):
     assert translate(text).unicode == braille
+
+
+@pytest.mark.parametrize("text, braille", [
+    ("caf\u00e9 au lait, \u00bd cup, \u00b15 \u00b0C",      # the issue's sentence
+     "⠉⠁⠋⠘⠌⠑⠀⠁⠥⠀⠇⠁⠊⠞⠂⠀⠼⠁⠌⠃⠀⠉⠥⠏⠂⠀⠸⠖⠼⠑⠀⠘⠚⠠⠉"),
+    ("3\u00bd cups", "⠼⠉⠼⠁⠌⠃⠀⠉⠥⠏⠎"),       # mixed number: the fraction takes its own ⠼
+    ("1\u20442", "⠼⠁⠌⠃"),                   # the fraction slash typed out
+    ("\u00bda", "⠼⠁⠌⠃⠰⠁"),                 # a-j after the fraction's digit: ⠰ (§6.5)
+    ("1\u00e6", "⠼⠁⠰⠁⠘⠖⠑"),               # a ligature beginning with a: ⠰ too
+    ("\u00c6tna \u0152DIPUS", "⠠⠁⠠⠘⠖⠑⠞⠝⠁⠀⠠⠠⠕⠘⠖⠑⠙⠊⠏⠥⠎"),   # §4.3: ⠠ on each letter
+    ("\u00d8resund stra\u00dfe \u0141\u00d3D\u0179", "⠠⠈⠡⠕⠗⠑⠎⠥⠝⠙⠀⠎⠞⠗⠁⠨⠮⠑⠀⠠⠠⠈⠡⠇⠘⠌⠕⠙⠘⠌⠵"),
+    ("\u03b1 + \u03b2 = \u03a3", "⠨⠁⠀⠐⠖⠀⠨⠃⠀⠐⠶⠀⠠⠨⠎"),           # §4.5 Greek letters
+    ("x \u2260 y, x \u2209 A", "⠭⠀⠐⠶⠈⠱⠀⠽⠂⠀⠭⠀⠘⠑⠈⠱⠀⠠⠁"),     # a line through: ⠈⠱ after
+    ("=\u0338", "⠐⠶⠈⠱"),                    # the same, decomposed
+    ("\u2192 \u2190", "⠳⠕⠀⠳⠪"), ("\u25a1 \u266f \u2713 |", "⠫⠼⠙⠀⠼⠩⠀⠈⠩⠀⠸⠳"),
+    ('say " here', "⠎⠁⠽⠀⠠⠶⠀⠓⠑⠗⠑"),         # a spaced " neither opens nor closes (§7.6)
+    ("I \u2019 you", "⠠⠊⠀⠠⠴⠀⠽⠕⠥"),          # nor a spaced ’: the closing quote, not ⠄
+    ("\u00bfQu\u00e9? \u00a1S\u00ed!", "⠘⠰⠦⠠⠟⠥⠘⠌⠑⠦⠀⠘⠰⠖⠠⠎⠘⠌⠊⠖"),
+])
+def test_symbols_letters_and_fractions(text, braille):
+    assert translate(text).unicode == braille
+
+
+def test_symbol_tables_do_not_contradict_each_other():
+    from controller import ueb_symbols, ueb_tables
+    seen = {}
+    for table in (ueb_tables.PUNCTUATION, ueb_tables.SYMBOLS) + ueb_symbols.TABLES:
+        for char, braille in table.items():
+            assert seen.setdefault(char, braille) == braille, char
+            assert all(0x2800 <= ord(c) <= 0x283F for c in braille), char
 
 
 def test_unicode_braille_passes_through_and_space_is_the_blank_cell():
@@ -193,9 +228,53 @@ def test_cli_untranslatable_is_one_line_error_or_marked(capsys):
     assert (status, out) == (0, "⠭⠿\n") and "'\u2603' at offset 1" in err
 
 
+def test_cli_reads_a_utf8_file_and_drops_a_byte_order_mark(capsys, tmp_path):
+    path = tmp_path / "text.txt"
+    path.write_bytes("\ufeffHi \u00bd\r\nab\n".encode("utf-8"))
+    assert _cli(["translate", "--file", str(path)], capsys) == (0, "⠠⠓⠊⠀⠼⠁⠌⠃\n⠁⠃\n", "")
+    path.write_bytes(b"ok\xff")
+    status, out, err = _cli(["translate", "--file", str(path)], capsys)
+    assert (status, out) == (2, "") and err == f"braille-sim: error: {path}: not UTF-8 text " \
+        "(byte 2)\n"
+    status, _, err = _cli(["translate", "--file", str(tmp_path / "none.txt")], capsys)
+    assert status == 2 and err.endswith("none.txt: no such file\n")
+    for argv in (["translate"], ["translate", "x", "--file", str(path)]):
+        status, _, err = _cli(argv, capsys)
+        assert status == 2 and err == "braille-sim: error: give the text or --file FILE " \
+            "(one of them)\n"
+
+
 def test_cli_grade_and_table_are_exclusive(capsys):
     with pytest.raises(SystemExit):
         _cli(["translate", "--grade", "2", "--table", "en-ueb-g1.ctb", "x"], capsys)
+
+
+@needs_louis
+def test_check_names_the_differences_from_liblouis(capsys):
+    status, out, err = _cli(["translate", "--check", "Hello, world!\nN12 7BT\n\u2192 x"], capsys)
+    lines = out.splitlines()
+    assert status == 1 and err == ""
+    assert lines[0] == "line 2: 'N12 7BT'" and lines[1] == "  built in  ⠠⠝⠼⠁⠃⠀⠼⠛⠠⠠⠃⠞"
+    assert lines[2] == "  liblouis  ⠠⠝⠼⠁⠃⠐⠛⠠⠠⠃⠞"
+    assert lines[3] == "  differs at column 4 ' ', column 5 '7'"
+    assert lines[4] == "line 3: '\u2192 x'" and lines[7] == "  differs at column 1 '\u2192'"
+    assert lines[-1].startswith("UEB grade 1 (built in) against en-ueb-g1.ctb (liblouis 3")
+    assert lines[-1].endswith(": 2 of 3 line(s) differ")
+    status, out, _ = _cli(["translate", "--check", "--brf", "Hello, world!"], capsys)
+    assert status == 0 and out.endswith(": all 1 line(s) agree\n")
+    status, out, _ = _cli(["translate", "--check", "--json", "a;b"], capsys)
+    record = json.loads(out)
+    assert status == 1 and record["lines"] == 1 and record["differences"] == [
+        {"line": 1, "text": "a;b", "built_in": "⠁⠆⠃", "liblouis": "⠁⠰⠆⠃",
+         "built_in_brf": "A2B", "liblouis_brf": "A;2B", "columns": [2]}]
+
+
+def test_check_without_liblouis_is_one_line(capsys, monkeypatch):
+    monkeypatch.setattr(ctypes.util, "find_library", lambda name: None)
+    monkeypatch.setattr(louis, "_LIBRARY", None)
+    status, out, err = _cli(["translate", "--check", "x"], capsys)
+    assert (status, out) == (2, "") and err.count("\n") == 1
+    assert err.startswith("braille-sim: error: liblouis is not installed")
 
 
 def test_registered_in_the_main_command(capsys):
