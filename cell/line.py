@@ -184,7 +184,8 @@ class Line:
         ones merged: a pulse whose field bound reaches ACTIVE_FRACTION of the dot's B_c, from
         its start to ``settle_time`` after its current has decayed."""
         settle = self.settle_time
-        reach = np.abs(self.crosstalk) * (self.drive.voltage / self.drive.resistance) \
+        reach = np.abs(self.crosstalk) * self.drive.field_current(self.drive.voltage
+                                                                  / self.drive.resistance) \
             > ACTIVE_FRACTION * self.dots.critical_field_at_rest[:, None]
         out = [[] for _ in range(len(self.dots))]
         for p in sorted(pulses, key=lambda p: p.start):

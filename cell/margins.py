@@ -69,7 +69,8 @@ def worst_crosstalk(crosstalk, simultaneous):
 
 def phase_margins(dots, crosstalk, current, pressure, direction, simultaneous,
                   threshold="effective"):
-    """Margins of one phase at chamber pressure (Pa) and peak coil current (A), against the
+    """Margins of one phase at chamber pressure (Pa) and peak coil current (A: the
+    chord-equivalent one that multiplies the crosstalk matrix, ``Drive.field_current``), against the
     dots' ``threshold``s: "effective" (the lower of the axisymmetric fold and the first
     asymmetric onset) or "axisymmetric" (the folds alone, for comparison)."""
     b_c = dots.critical_field(pressure, direction, threshold)
@@ -205,13 +206,15 @@ def _score(m):
     return -np.inf if np.isnan(m.worst) or m.unknown else m.worst
 
 
-def best_operating_point(dots, crosstalk, full_current, simultaneous):
-    """Erase and set pressures and the amplitude that maximize the worst static margin."""
+def best_operating_point(dots, crosstalk, full_current, simultaneous, field_current=None):
+    """Erase and set pressures and the amplitude (of the current) that maximize the worst
+    static margin; ``field_current``: the drive's chord-equivalent current (saturation)."""
+    field_current = field_current or (lambda i: i)
     pcr = dots.critical_pressure_effective.min()
     pressures = np.linspace(0.0, 0.95, PRESSURE_POINTS) * pcr
     best = None
     for amplitude in np.linspace(0.05, 1.0, AMPLITUDE_POINTS):
-        current = amplitude * full_current
+        current = float(field_current(amplitude * full_current))
         erase = max((phase_margins(dots, crosstalk, current, -p, "on_to_off", simultaneous)
                      for p in pressures), key=_score)
         set_ = max((phase_margins(dots, crosstalk, current, p, "off_to_on", simultaneous)
@@ -273,8 +276,8 @@ def monte_carlo_yields(line, config, monte_carlo_lines=20):
                                 dataclasses.replace(scatter, seed=scatter.seed + 1000 + m),
                                 config.cell.dynamics)
              for m in range(monte_carlo_lines)]
-    full = line.drive.voltage / line.drive.resistance
-    static = write_yield(lines, line.crosstalk, full, chamber.vacuum_gauge_pressure,
+    field = float(line.drive.field_current(line.drive.voltage / line.drive.resistance))
+    static = write_yield(lines, line.crosstalk, field, chamber.vacuum_gauge_pressure,
                          chamber.supply_gauge_pressure, limits.max_simultaneous_coils)
     stepped, failures = stepped_write_yield(line, lines, config)
     return MonteCarloYields(static, stepped, failures[:10], len(failures))
@@ -285,8 +288,9 @@ def device_margins(line, config, monte_carlo_lines=20, yields=None):
     ``yields``: its ``MonteCarloYields`` if computed before, else computed here."""
     chamber, limits = config.cell.chamber, config.coils.limits
     full = line.drive.voltage / line.drive.resistance
+    field = float(line.drive.field_current(full))     # the chord-equivalent (saturation)
     k = line.crosstalk
-    phases = {threshold: [phase_margins(line.dots, k, full, level, direction,
+    phases = {threshold: [phase_margins(line.dots, k, field, level, direction,
                                         limits.max_simultaneous_coils, threshold)
                           for level, direction in ((chamber.vacuum_gauge_pressure, "on_to_off"),
                                                    (chamber.supply_gauge_pressure, "off_to_on"))]
@@ -294,7 +298,8 @@ def device_margins(line, config, monte_carlo_lines=20, yields=None):
     erase, set_ = phases["effective"]
     yields = yields or monte_carlo_yields(line, config, monte_carlo_lines)
     window = read_window(line.dots, config.cell.reading.finger_force)
-    best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils)
+    best = best_operating_point(line.dots, k, full, limits.max_simultaneous_coils,
+                                line.drive.field_current)
     width = min_pulse_width(line.dots, line.drive, abs(k[0, 0]), chamber.vacuum_gauge_pressure)
     switching = switching_times(chamber)
     return Margins(erase, set_, 1.0, full, yields.static,

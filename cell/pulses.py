@@ -2,8 +2,11 @@
 
 A pulse fires one coil with the rail for its width; its current is the drive's
 (``coils.model.Drive``: the rail across the coil, then the body diodes' return until I = 0).
-The effective field at dot i is sum_j K[i, j] I_j(t), K the line's crosstalk matrix of
-``coils`` (T/A, up positive: up sets a dot OFF -> ON). ``cell.snap.run_from_rest`` takes that
+The effective field at dot i is sum_j K[i, j] e(I_j(t)), K the line's crosstalk matrix of
+``coils`` (T/A at 1 A, up positive: up sets a dot OFF -> ON) and e the drive's chord-equivalent
+current (``Drive.field_current``): a saturating core gives less field per ampere at a higher
+current, and every coil's field, at its own dot and at the others, is taken to scale alike
+(its pattern kept, its amplitude saturating). ``cell.snap.run_from_rest`` takes that
 field, over B_c(0), as the coils' drive of a dot.
 """
 from dataclasses import dataclass
@@ -31,11 +34,11 @@ def coil_currents(drive, pulses, n_coils, t):
 
 def dot_fields(drive, pulses, crosstalk, t):
     """Effective field (T, up positive) at every dot at times t (s): (len(t), n_dots)."""
-    return coil_currents(drive, pulses, crosstalk.shape[1], t) @ crosstalk.T
+    return drive.field_current(coil_currents(drive, pulses, crosstalk.shape[1], t)) @ crosstalk.T
 
 
 def pulse_field(drive, pulses, coupling, t):
     """Effective field (T, up positive) at one dot at times t (s) under ``pulses``;
     ``coupling[j]`` is its field per ampere in coil j (its row of the crosstalk matrix)."""
-    return sum(p.polarity * drive.current(t - p.start, p.width) * coupling[p.coil]
+    return sum(p.polarity * drive.field_drive(t - p.start, p.width) * coupling[p.coil]
                for p in pulses)

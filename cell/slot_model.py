@@ -50,12 +50,13 @@ class SlotModel:
     def __init__(self, line, width):
         self.line, self.width = line, float(width)
         drive = line.drive
-        self.peak_current = float(drive.current(width, width))
+        self.peak_current = float(drive.current(width, width))         # A, drawn
+        self.peak_field_current = float(drive.field_current(self.peak_current))  # A, chord
         snap = line.dots.snap
         self.dt = snap.time_step()
         span = width + drive.decay_time(width) + line.settle_time
         self.times = np.arange(int(np.ceil(span / self.dt)) + 1) * self.dt
-        self.shape = drive.current(self.times, width) / self.peak_current
+        self.shape = drive.field_drive(self.times, width) / self.peak_field_current
         self._cache = {}
 
     def thresholds(self, pressure):
@@ -169,7 +170,7 @@ class SlotModel:
     def amplitudes(self, coils, polarity):
         """Signed field amplitude (T, up positive) at every dot when ``coils`` fire together."""
         k = self.line.crosstalk
-        return polarity * self.peak_current * k[:, list(coils)].sum(axis=1)
+        return polarity * self.peak_field_current * k[:, list(coils)].sum(axis=1)
 
     def apply(self, on, coils, polarity, pressure):
         """The dot states after one slot: ``coils`` fire with ``polarity`` at ``pressure``."""

@@ -49,10 +49,12 @@ class CoilGeometry:
     """The solenoid under one dot. The coil's top face is at z = 0, the coil fills
     -length <= z <= 0 and inner_radius <= r <= outer_radius; the dot's clamped base is at
     z = gap_to_dot."""
-    # 2.2 mm wide and 4 mm long: the coil DESIGN.md ("Coil power") estimates; 2.2 mm leaves
-    # 0.3 mm between coils at the 2.5 mm dot pitch.
-    inner_radius: float = field(default=0.3e-3, metadata=unit("mm"))
-    outer_radius: float = field(default=1.1e-3, metadata=unit("mm"))
+    # 4 mm long, as the coil DESIGN.md ("Coil power") estimates; 2.4 mm wide, leaving 0.1 mm
+    # between coils at the 2.5 mm dot pitch, around a 1.2 mm bore for the core: a design
+    # choice made once the core's saturation was modelled (a 0.6 mm bore's core gave 208 mT
+    # at the full pulse, too little: README, "The line in simulation").
+    inner_radius: float = field(default=0.6e-3, metadata=unit("mm"))
+    outer_radius: float = field(default=1.2e-3, metadata=unit("mm"))
     length: float = field(default=4.0e-3, metadata=unit("mm"))
     gap_to_dot: float = field(default=0.3e-3, metadata=unit("mm"))
     # AWG 40 (0.0799 mm copper, ASTM B258): a gauge that puts the 24 V rail near the current
@@ -78,7 +80,7 @@ class CoilGeometry:
 class CoreConfig:
     """An optional soft-magnetic core in the coil's bore, top flush with the coil's top face."""
     enabled: bool = True   # see default_device.yaml
-    radius: float = field(default=0.28e-3, metadata=unit("mm"))
+    radius: float = field(default=0.58e-3, metadata=unit("mm"))   # 20 um of bobbin wall
     length: float = field(default=4.0e-3, metadata=unit("mm"))
     # Initial relative permeability and saturation polarization of annealed low-carbon iron:
     # mu_r about 200-2000 initial, J_s = 2.15 T for iron (Chikazumi, Physics of Ferromagnetism,

@@ -166,19 +166,36 @@ def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
     return CoreSolution(basis, a, current, inductance)
 
 
-def flux_linkage_curve(config, currents, tol=1e-8, max_newton=30):
-    """Flux linkage psi(i) (Wb-turns) of the coil with its core at each of the positive,
-    increasing ``currents`` (A): psi = int J A dV / i = N times the winding's mean flux, so
-    the magnetic energy of the (hysteresis-free) core is int i dpsi. One mesh; each Newton
-    solve starts from the previous current's potential scaled (continuation)."""
+def solutions_along(config, currents, tol=1e-8, max_newton=30):
+    """The ``CoreSolution`` at each of the positive, increasing ``currents`` (A), on one mesh;
+    each Newton solve starts from the previous current's potential scaled (continuation)."""
     currents = np.asarray(currents, float)
     if currents.size == 0 or np.any(currents <= 0) or np.any(np.diff(currents) <= 0):
         raise ValueError("currents: must be positive and increasing")
     basis, j_unit, in_core, fixed = _problem(config, 1.0)
-    a, last, psi = np.zeros(basis.N), None, []
+    a, last = np.zeros(basis.N), None
     for current in currents:
         start = a * (current / last) if last else a
         a = _newton(config, basis, j_unit * current, in_core, fixed, start, tol, max_newton)
-        psi.append(2 * np.pi * _linkage(basis, j_unit, a))
+        linkage = 2 * np.pi * _linkage(basis, j_unit, a)
+        yield CoreSolution(basis, a, current, linkage / current)
         last = current
-    return np.array(psi)
+
+
+def flux_linkage_curve(config, currents, tol=1e-8, max_newton=30):
+    """Flux linkage psi(i) (Wb-turns) of the coil with its core at each of the positive,
+    increasing ``currents`` (A): psi = int J A dV / i = N times the winding's mean flux, so
+    the magnetic energy of the (hysteresis-free) core is int i dpsi."""
+    return np.array([s.inductance * s.current
+                     for s in solutions_along(config, currents, tol, max_newton)])
+
+
+def own_field_curve(config, currents, tol=1e-8, max_newton=30):
+    """The effective field (T, ``coils.effective``) at the coil's own dot at each of the
+    positive, increasing ``currents`` (A): the saturating core's field, not the chord."""
+    from coils.effective import effective_field
+    layout = config.layout
+    return np.array([effective_field(s.field_per_ampere, [0.0], config.coil.gap_to_dot,
+                                     layout.dot_diameter / 2, layout.weighting,
+                                     current=s.current)[0]
+                     for s in solutions_along(config, currents, tol, max_newton)])

@@ -22,13 +22,12 @@ from pathlib import Path
 import numpy as np
 
 from coils import spice
+from coils.model import FLUX_GRADING, FLUX_HEADROOM, graded_currents
 
 LIBRARY_FORMAT = 1        # bump when the circuit or the stored arrays change meaning
 PULSE_START = 5e-6        # s: gates stay off this long so the rail starts settled
 FLUX_TABLE_FORMAT = 1     # bump when the flux-linkage table changes meaning
 FLUX_POINTS = 10          # FE solves per flux-linkage table (about 12 s each)
-FLUX_HEADROOM = 1.25      # table up to this times V_supply / R_coil
-FLUX_GRADING = 1.5        # currents (k / n)^1.5: denser at low current, where the knee is
 FLUX_FAR = 10.0           # one more point this many times further on the last segment's
                           # slope, so ngspice never extrapolates the table
 
@@ -42,8 +41,7 @@ def default_library_dir():
 def flux_table_currents(config, resistance, points=FLUX_POINTS):
     """The currents (A, increasing, from 0) of the flux-linkage table of a coil of
     ``resistance`` ohm on the config's supply."""
-    top = FLUX_HEADROOM * config.supply.voltage / resistance
-    return top * (np.arange(points + 1) / points) ** FLUX_GRADING
+    return graded_currents(config, resistance, points)
 
 
 def core_flux_table(config, resistance, directory=None, points=FLUX_POINTS):

@@ -27,10 +27,33 @@ class CoilModel:
     neighbour_distance: float
     crosstalk: np.ndarray
     core: bool
+    field_curve_current: np.ndarray    # A, from 0, increasing
+    field_curve_field: np.ndarray      # T: the own dot's effective field at those currents
 
     @property
     def time_constant(self):
         return self.inductance / self.resistance
+
+    @property
+    def saturation(self):
+        """(currents, chord-equivalent currents) (A): the current a coil of constant field per
+        ampere (``own_field_per_ampere``, the crosstalk matrix's) would need for the field
+        this one gives at each current."""
+        return self.field_curve_current, self.field_curve_field / self.own_field_per_ampere
+
+    def own_field(self, current):
+        """Effective field (T) at the own dot at ``current`` (A), saturating core included."""
+        return self.own_field_per_ampere * equivalent_current(self.saturation, current)
+
+
+def equivalent_current(saturation, current):
+    """The chord-equivalent current (``CoilModel.saturation``) of ``current`` (A, signed):
+    linear between the table's points, on its last slope beyond them."""
+    c, e = saturation
+    a = np.abs(np.asarray(current, float))
+    slope = (e[-1] - e[-2]) / (c[-1] - c[-2])
+    inside = np.interp(a, c, e)
+    return np.sign(current) * np.where(a <= c[-1], inside, e[-1] + slope * (a - c[-1]))
 
 
 @dataclass(frozen=True)
@@ -44,13 +67,25 @@ class Drive:
     resistance: float
     inductance: float
     diode_drop: float
+    saturation: tuple = None   # CoilModel.saturation; None: a field linear in the current
 
     @classmethod
     def of(cls, config, model):
         """The drive of a ``CoilSystemConfig``'s coils (``model``: their ``CoilModel``)."""
         bridge = config.bridge
         return cls(config.supply.voltage, model.resistance + 2 * bridge.on_resistance,
-                   model.inductance, bridge.diode_forward_voltage)
+                   model.inductance, bridge.diode_forward_voltage, model.saturation)
+
+    def field_current(self, current):
+        """The chord-equivalent current of ``current`` (A): what multiplies the crosstalk
+        matrix (T/A, the chord at 1 A) to give the field of a saturating core."""
+        if self.saturation is None:
+            return np.asarray(current, float)
+        return equivalent_current(self.saturation, current)
+
+    def field_drive(self, t, width):
+        """``field_current`` of the pulse's current at t (s): the field's time course."""
+        return self.field_current(self.current(t, width))
 
     @property
     def tau(self):
@@ -109,6 +144,28 @@ def coil_field_model(config):
     return coil.field, coil.coarse().field, inductance
 
 
+FIELD_CURVE_POINTS = 8     # FE solves of the saturating core's field at the own dot
+FLUX_HEADROOM = 1.25       # the core's tables reach this times V_supply / R_coil
+FLUX_GRADING = 1.5         # currents (k / n)^1.5: denser at low current, where the knee is
+
+
+def graded_currents(config, resistance, points):
+    """The currents (A, increasing, from 0) of a saturating core's table for a coil of
+    ``resistance`` ohm on the config's supply: ``points`` + 1, up to FLUX_HEADROOM V / R."""
+    top = FLUX_HEADROOM * config.supply.voltage / resistance
+    return top * (np.arange(points + 1) / points) ** FLUX_GRADING
+
+
+def own_field_curve(config, resistance, own_per_ampere):
+    """(currents A, own dot's effective field T) from 0 to FLUX_HEADROOM V / R: the
+    saturating core's FE (``coils.core_fe.own_field_curve``), or the air coil's line."""
+    currents = graded_currents(config, resistance, FIELD_CURVE_POINTS)
+    if not config.core.enabled:
+        return currents[[0, -1]], own_per_ampere * currents[[0, -1]]
+    from coils.core_fe import own_field_curve as core_curve
+    return currents, np.r_[0.0, core_curve(config, currents[1:])]
+
+
 def coil_model(config):
     """The ``CoilModel`` of a ``CoilSystemConfig``."""
     props = coil_properties(config.coil)
@@ -116,9 +173,11 @@ def coil_model(config):
     matrix = crosstalk_matrix(own, config.layout, config.coil.gap_to_dot, far_field=far)
     summary = neighbour_summary(matrix, config.layout)
     distance, neighbour = summary["neighbours"][0]
+    curve = own_field_curve(config, props.resistance, summary["own_T_per_A"])
     return CoilModel(turns=props.turns, resistance=props.resistance, inductance=inductance,
                      wheeler_inductance=props.wheeler_inductance,
                      copper_mass=props.copper_mass, heat_capacity=props.heat_capacity,
                      own_field_per_ampere=summary["own_T_per_A"],
                      neighbour_field_per_ampere=neighbour, neighbour_distance=distance,
-                     crosstalk=matrix, core=config.core.enabled)
+                     crosstalk=matrix, core=config.core.enabled,
+                     field_curve_current=curve[0], field_curve_field=curve[1])

@@ -7,7 +7,7 @@ import numpy as np
 
 from coils.config import DOTS_PER_CELL
 from coils.drive import PulseLibrary, simulate
-from coils.model import coil_model, slot_period
+from coils.model import coil_model, equivalent_current, slot_period
 
 
 def worst_case_slots(n_dots, at_once):
@@ -47,20 +47,23 @@ def _group_runs(config, model, library):
 
 def pulse_figures(config, model, run, group_run, critical_field):
     """One pulse of one coil; the field delivered is the one held with the largest group
-    of coils firing at once (the rail sags under them)."""
+    of coils firing at once (the rail sags under them), from the core's saturating field
+    curve (``CoilModel.own_field``), not the chord at 1 A."""
     spec, waveforms, summary = run
     held = _held_current(*group_run[:2])
-    field = model.own_field_per_ampere * held
+    field = float(model.own_field(held))
     copper = summary.coil_copper_energy[0]
     balance = summary.balance
     return {
         "mode": config.pulse.mode, "width_us": config.pulse.width * 1e6,
         "peak_current_A": summary.peak_current[0], "held_current_A": held,
         "field_delivered_mT": field * 1e3,
-        "field_delivered_alone_mT": model.own_field_per_ampere * _held_current(spec, waveforms)
-        * 1e3, "critical_field_mT": critical_field * 1e3,
+        "field_delivered_alone_mT": float(model.own_field(_held_current(spec, waveforms))) * 1e3,
+        "field_delivered_linear_mT": model.own_field_per_ampere * held * 1e3,
+        "critical_field_mT": critical_field * 1e3,
         "field_margin_percent": 100 * (field / critical_field - 1),
-        "neighbour_field_mT": model.neighbour_field_per_ampere * summary.peak_current[0] * 1e3,
+        "neighbour_field_mT": model.neighbour_field_per_ampere
+        * float(equivalent_current(model.saturation, summary.peak_current[0])) * 1e3,
         "energy_per_pulse_mJ": drawn_energy(spec, waveforms, summary) * 1e3,
         "energy_dissipated_coil_mJ": copper * 1e3,
         "energy_dissipated_switches_mJ": balance.switches * 1e3,

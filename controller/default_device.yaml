@@ -19,16 +19,20 @@ mesh:
   imperfection_ratio: 0.01 # [paper] section 5.2: initial perturbation 0.01 t
 # coils: see coils/config.py for the source of each default
 coils:
+  # The coil and core were widened (bore 0.3 -> 0.6 mm, core 0.28 -> 0.58 mm, outer 1.1 -> 1.2
+  # mm, leaving 0.1 mm between neighbouring windings at the 2.5 mm dot pitch) once the core's
+  # saturation was modelled: the thin core gave 208 mT at the full pulse, not the 422 mT its
+  # field per ampere at 1 A promised, too little for the scattered dots (`braille-sim margins`)
   coil:
-    inner_radius_mm: 0.3
-    outer_radius_mm: 1.1
+    inner_radius_mm: 0.6
+    outer_radius_mm: 1.2
     length_mm: 4.0
     gap_to_dot_mm: 0.3
     wire_awg: 40
     fill_factor: 0.55
-  core:                    # a soft-iron core in the bore: 95 mT/A at the dot against 25 for air
+  core:                    # a soft-iron core in the bore: 379 mT at the dot at the full pulse (4.6 A), saturating
     enabled: true
-    radius_mm: 0.28
+    radius_mm: 0.58
     length_mm: 4.0
     relative_permeability: 1000.0
     saturation_polarization_T: 2.15

@@ -106,7 +106,7 @@ class Firmware:
         self.cfg, self.line, self.slot_model = device.firmware, line, slot_model
         chamber, coils = device.cell.chamber, device.coils
         self.erase_level, self.read_level = chamber.vacuum_gauge_pressure, chamber.supply_gauge_pressure
-        self.unit = line.crosstalk * slot_model.peak_current
+        self.unit = line.crosstalk * slot_model.peak_field_current
         max_coils = coils.limits.max_simultaneous_coils
         self.erase_limits = self._band_limits(self.erase_level, -1, max_coils)
         self.set_limits = self._band_limits(self.read_level, +1, max_coils)

@@ -1,10 +1,12 @@
 """The power budget of a whole device: its coils driven to snap its own dot.
 
 ``write_phases(cfg)`` are the writes a line refresh asks of the coil (the configured erase and
-set); ``device_critical_field(cfg)`` is the configured dot's critical field for them (response
-surface or FE, ``dotfe.critical_field``); ``device_power_budget(cfg)`` is the coils' budget
-(``coils.power``) at that field, with the transients behind it.
+set); ``device_critical_field(cfg)`` is the field they need: the largest effective B_c over the
+line's scattered dots, as ``margins`` judges (else the configured dot's, surface or FE);
+``device_power_budget(cfg)`` is the coils' budget (``coils.power``) at that field, with the
+transients behind it.
 """
+import numpy as np
 
 
 def write_phases(cfg, pressure_kPa=None):
@@ -18,11 +20,38 @@ def write_phases(cfg, pressure_kPa=None):
 
 
 def device_critical_field(cfg, pressure_kPa=None, say=None):
-    """The configured dot's critical field (T) for the write phases, the larger of erase and
-    set (``dotfe.critical_field.write_critical_field``)."""
+    """The field (T) the coil must give for the write phases: the largest effective B_c over
+    the configured line's scattered dots (the same dots, seed and thresholds ``margins``
+    judges), the larger of erase and set. Where the response surface cannot give the
+    scattered dots, the configured dot's own (``dotfe.critical_field.write_critical_field``,
+    the surface or the FE)."""
     from dotfe.critical_field import write_critical_field
     writes = write_phases(cfg, pressure_kPa)
+    scattered = scattered_critical_field(cfg, writes)
+    if scattered is not None:
+        if say:
+            say(f"the largest effective B_c over the line's {scattered[1]} scattered dots for "
+                f"the write phases: {scattered[0] * 1e3:.1f} mT (as `margins` judges)")
+        return scattered[0]
     return write_critical_field(cfg.dot, cfg.material, cfg.mesh, writes, say).field
+
+
+def scattered_critical_field(cfg, writes):
+    """(largest effective B_c (T) over the line's scattered dots for ``writes``, dot count),
+    or None where the shipped surface cannot give every dot's threshold."""
+    from cell.dots import DotArray
+    from coils.config import DOTS_PER_CELL
+    from dotfe.surface import ResponseSurface, SurfaceRangeError
+    n = DOTS_PER_CELL * cfg.coils.layout.cells_per_line
+    try:
+        dots = DotArray.scattered(ResponseSurface.load(), cfg.dot, n, cfg.cell.scatter,
+                                  cfg.cell.dynamics)
+        fields = np.array([dots.critical_field(p, d) for d, p in writes])
+    except (SurfaceRangeError, ValueError):
+        return None
+    if np.isnan(fields).any():
+        return None
+    return float(fields.max()), n
 
 
 def device_power_budget(cfg, critical_field=None, write_pressure_kPa=None, pulse_library=None,

@@ -155,10 +155,13 @@ def test_a_coil_model_round_trips_through_plain_arrays():
         "wheeler_inductance": np.array(1e-6), "copper_mass": np.array(1e-6),
         "heat_capacity": np.array(1e-3), "own_field_per_ampere": np.array(0.09),
         "neighbour_field_per_ampere": np.array(-0.01), "neighbour_distance": np.array(2.5e-3),
-        "crosstalk": np.eye(3), "core": np.array(True)})
+        "crosstalk": np.eye(3), "core": np.array(True),
+        "field_curve_current": np.array([0.0, 1.0, 4.0]),
+        "field_curve_field": np.array([0.0, 0.09, 0.2])})
     back = dataclass_from_arrays(CoilModel, dataclass_arrays(coils))
     assert type(back.turns) is int and type(back.core) is bool and back.turns == 7
     assert np.array_equal(back.crosstalk, np.eye(3)) and back.resistance == 1.5
+    assert back.own_field(4.0) == pytest.approx(0.2) and back.own_field(-1.0) == -0.09
 
 
 def test_an_unwritable_cache_is_a_note_not_an_error(tmp_path):

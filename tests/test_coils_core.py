@@ -63,3 +63,52 @@ def test_iron_core_raises_field_and_saturates():
     _, b_high = high.field_per_ampere(np.array([0.0]), np.array([g.gap_to_dot]))
     assert b_low[0] > 2 * air[0]
     assert b_high[0] < b_low[0]
+
+
+def _air_slope(config):
+    """The air-core coil's effective field per ampere at its own dot (exact loop sums)."""
+    from coils.effective import effective_field
+    g, layout = config.coil, config.layout
+    coil = AirCoreCoil.from_geometry(g, coil_properties(g).turns)
+    return effective_field(coil.field, [0.0], g.gap_to_dot, layout.dot_diameter / 2,
+                           layout.weighting)[0]
+
+
+@pytest.mark.slow
+def test_the_saturating_field_curve_bends_to_the_air_core_slope():
+    """The own dot's field against the current (``coils.model.own_field_curve``, the core's
+    FE at each current): below the chord's line and bending down (the core saturates), with an
+    incremental slope that falls towards the air coil's as the core's polarization reaches
+    J_s (a saturated core's incremental permeability is mu0; the slope may not fall below the
+    air coil's: checked to 2 %); and interpolating a fresh FE solve between its points within
+    2 %."""
+    from coils.core_fe import own_field_curve
+    from coils.effective import effective_field
+    from coils.model import equivalent_current, own_field_curve as model_curve
+    config = dataclasses.replace(with_core(), supply=dataclasses.replace(CONFIG.supply,
+                                                                          voltage=200.0))
+    r = coil_properties(config.coil).resistance
+    currents, field = model_curve(config, r, 1.0)
+    per_ampere = field[1:] / currents[1:]
+    assert np.all(np.diff(per_ampere) < 0)                   # saturating all along
+    slopes = np.diff(field) / np.diff(currents)
+    assert np.all(np.diff(slopes[1:]) < 0)                   # concave past the knee
+    air = _air_slope(config)
+    assert slopes[-1] > 0.98 * air and slopes[-1] < 2.0 * air
+    assert per_ampere[0] > 2 * air                           # the core counts at low current
+    middle = 0.5 * (currents[3] + currents[4])
+    fresh = own_field_curve(config, [middle])[0]
+    unit = solve_core(config, current=1.0)
+    chord = effective_field(unit.field_per_ampere, [0.0], config.coil.gap_to_dot,
+                            config.layout.dot_diameter / 2, config.layout.weighting)[0]
+    saturation = (currents, field / chord)
+    assert chord * equivalent_current(saturation, middle) == pytest.approx(fresh, rel=0.02)
+
+
+def test_an_air_coil_has_a_straight_field_curve():
+    from coils.model import equivalent_current, own_field_curve
+    air_coil = dataclasses.replace(CONFIG, core=CoreConfig(enabled=False))
+    currents, field = own_field_curve(air_coil, 5.0, 0.025)
+    assert field[-1] == pytest.approx(0.025 * currents[-1])
+    assert equivalent_current((currents, field / 0.025), [-3.0, 2.0, 2 * currents[-1]]) == \
+        pytest.approx([-3.0, 2.0, 2 * currents[-1]])

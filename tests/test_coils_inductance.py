@@ -43,12 +43,16 @@ def test_default_coil_inductance_converged():
     assert l1 == pytest.approx(l2, rel=1e-3)
 
 
-def test_default_coil_is_outside_wheelers_multilayer_domain():
-    """The default coil is long and thin-walled (9b = 36 mm against 6a = 4.2 mm): Wheeler's
-    multilayer formula, made for 6a ~ 9b ~ 10c, reads about 11 % high here (its long-coil
-    limit is 0.8/9 where the current sheet needs 1/10). Recorded, not hidden: the exact
-    value is what the simulator uses."""
-    g = CoilGeometry()
+@pytest.mark.parametrize("inner_mm, outer_mm, low, high", [
+    (0.3, 1.1, 0.05, 0.15),      # the earlier default: 6a = 4.2 mm
+    (0.6, 1.2, 0.0, 0.05),       # the shipped default: 6a = 5.4 mm, measured +3.1 %
+])
+def test_wheelers_multilayer_formula_reads_high_on_a_long_coil(inner_mm, outer_mm, low, high):
+    """A long, thin-walled coil (9b = 36 mm against 6a = 4.2 mm) is outside Wheeler's
+    multilayer formula, made for 6a ~ 9b ~ 10c: it reads about 11 % high there (its long-coil
+    limit is 0.8/9 where the current sheet needs 1/10), less on the shipped, wider coil.
+    Recorded, not hidden: the exact value is what the simulator uses."""
+    g = CoilGeometry(inner_radius=inner_mm * 1e-3, outer_radius=outer_mm * 1e-3)
     props = coil_properties(g)
     exact = air_core_inductance(g.inner_radius, g.outer_radius, g.length, props.turns)
-    assert 0.05 < props.wheeler_inductance / exact - 1 < 0.15
+    assert low < props.wheeler_inductance / exact - 1 < high

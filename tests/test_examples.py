@@ -15,9 +15,19 @@ def _load(name):
 
 
 def test_coil_field_map():
-    # own-dot effective field per ampere of the default coil (mT/A): a regression value; the
-    # field itself is validated against the closed-form thick solenoid in test_coils_field
-    assert _load("coil_field_map").main() == pytest.approx(24.70, rel=0.01)
+    # own-dot effective field per ampere of the default coil's winding (mT/A, exact loop
+    # sums) against the same average of the magnetostatic FE with a core of mu_r = 1, an
+    # independent discretization of the same field (agreement measured 0.01 %; 0.5 % asked)
+    import dataclasses
+    from coils.config import CoilSystemConfig, CoreConfig
+    from coils.core_fe import solve_core
+    from coils.effective import effective_field
+    config = CoilSystemConfig()
+    air = dataclasses.replace(config, core=CoreConfig(relative_permeability=1.0))
+    fe = solve_core(air)
+    expected = effective_field(fe.field_per_ampere, [0.0], config.coil.gap_to_dot,
+                               config.layout.dot_diameter / 2, config.layout.weighting)[0]
+    assert _load("coil_field_map").main() == pytest.approx(expected * 1e3, rel=5e-3)
 
 
 @pytest.mark.slow
