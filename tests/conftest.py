@@ -1,6 +1,6 @@
 """Shared fixtures, and the rule for tests that need a system library.
 
-A test that needs ngspice or liblouis carries ``@pytest.mark.needs_library(name, reason)``,
+A test that needs ngspice, liblouis or brltty (with python3-brlapi) carries ``@pytest.mark.needs_library(name, reason)``,
 ``reason`` None when the library loads, else why not (the test file computes it, e.g.
 ``coils.spice.ngspice_missing_reason()``). Where it is missing the test is skipped, saying
 why, on a laptop; under ``CI=true`` (what .ci/run exports) it fails instead, naming the
@@ -15,13 +15,13 @@ import pytest
 from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.fabrication import fabricate
 
-SYSTEM_LIBRARIES = ("ngspice", "liblouis")
+SYSTEM_LIBRARIES = ("ngspice", "liblouis", "brltty")
 HIDE_VARIABLE = "BRAILLE_SIM_HIDE_LIBRARIES"
 
 
 def pytest_configure(config):
     config.addinivalue_line(
-        "markers", "needs_library(name, reason): needs a system library (ngspice, liblouis); "
+        "markers", "needs_library(name, reason): needs a system library (ngspice, liblouis, brltty); "
         "reason None when it loads. Missing: skipped, but a failure under CI=true")
 
 

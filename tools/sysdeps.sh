@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Install the system libraries braille-sim uses (ngspice, liblouis), where we may; name them
-# where we may not. On a laptop a missing library is a note (its tests skip, saying why); under
+# Install the system libraries braille-sim uses (ngspice, liblouis, brltty and python3-brlapi),
+# where we may; name them where we may not. On a laptop a missing library is a note (its tests skip, saying why); under
 # CI=true it is an error (exit 1): CI must have them, and the tests fail rather than skip.
 set -u
 missing() {
@@ -9,6 +9,9 @@ missing() {
     # liblouis, the standard braille translator, for translate/type --grade 2 and --table
     ldconfig -p 2>/dev/null | grep -q 'liblouis\.so' || need+=(liblouis20)
     [ -d /usr/share/liblouis/tables ] || need+=(liblouis-data)
+    # BRLTTY and its BrlAPI Python bindings, for `braille-sim serve` (the display BRLTTY drives)
+    command -v brltty >/dev/null || [ -x /usr/sbin/brltty ] || need+=(brltty)
+    compgen -G '/usr/lib/python3/dist-packages/brlapi*.so' >/dev/null || need+=(python3-brlapi)
 }
 ci=false
 [ "${CI:-}" = true ] && ci=true

@@ -1,14 +1,15 @@
 """The ``braille-sim`` command: one module per subcommand (``dot``, ``power``, ``surface``,
-``design``, ``margins``, ``translate``, ``type``, ``cache``), each with ``register(subparsers)`` and
-``run(args)``. A subcommand parses its arguments, calls one library function and prints; its
-heavy imports happen in ``run``, so building the parser (``--help``, ``translate``) stays fast.
+``design``, ``margins``, ``translate``, ``type``, ``cache``, ``serve``), each with
+``register(subparsers)`` and ``run(args)``. A subcommand parses its arguments, calls one library
+function and prints; its heavy imports happen in ``run``, so building the parser (``--help``,
+``translate``) stays fast.
 Bad input ends in one line, no traceback."""
 import argparse
 import difflib
 import importlib
 import sys
 
-SUBCOMMANDS = ("dot", "power", "surface", "design", "margins", "translate", "type", "cache")
+SUBCOMMANDS = ("dot", "power", "surface", "design", "margins", "translate", "type", "cache", "serve")
 
 
 class Parser(argparse.ArgumentParser):
