@@ -2,7 +2,9 @@
 with their margins."""
 import math
 
-SECTIONS = (("coil", "coil"), ("pulse", "one pulse"), ("line", "worst-case line refresh"),
+SECTIONS = (("coil", "coil"), ("pulse", "one pulse"),
+            ("line", "worst-case line refresh, coil pulses only (every dot flips; `type` adds the "
+                     "chamber's suction and pressure phases)"),
             ("session", "reading session"))
 
 UNITS = ("mT_per_A", "percent", "ohm", "uH", "us", "mg", "mm", "mT", "mJ", "mW", "Wh",

@@ -2,6 +2,7 @@
 import json
 
 from controller.cli.common import add_config, number, output_dir, output_file, positive_float, say
+from dotfe.design import DotDesign
 
 MAX_SWEEP_LEVELS = 101       # a sweep of more levels is hours of FE work: refused
 MAX_MODES = 32
@@ -11,9 +12,16 @@ def register(sub):
     p = sub.add_parser("dot", help="characterize one dot by finite elements (fabrication, "
                        "critical pressure, critical field, blocking force)")
     add_config(p)
-    p.add_argument("--thickness-mm", type=positive_float("--thickness-mm"))
-    p.add_argument("--prestretch", type=positive_float("--prestretch"))
-    p.add_argument("--diameter-mm", type=positive_float("--diameter-mm"))
+    shipped = DotDesign()      # the shipped device file's dot (tests/test_config.py)
+    p.add_argument("--thickness-mm", type=positive_float("--thickness-mm"),
+                   help="plate thickness t (default: the device file's; shipped "
+                        f"{shipped.thickness * 1e3:g} mm)")
+    p.add_argument("--prestretch", type=positive_float("--prestretch"),
+                   help="pre-stretch lambda (default: the device file's; shipped "
+                        f"{shipped.prestretch:g})")
+    p.add_argument("--diameter-mm", type=positive_float("--diameter-mm"),
+                   help="dot diameter D (default: the device file's; shipped "
+                        f"{shipped.diameter * 1e3:g} mm)")
     p.add_argument("--pressure-kPa", type=number, action="append", default=[], metavar="DP",
                    help="also compute B_c (and F for DP > 0) at this pressure difference; repeatable")
     p.add_argument("--sweep", type=int, default=0, metavar="N",
