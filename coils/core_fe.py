@@ -11,13 +11,12 @@ initial permeability mu_r, saturation polarization J_s; Newton's method on the f
 tangent (nu + 2 dnu/d|B|^2 B (x) B). With mu_r = 1 the model is the air-core coil, which the
 tests compare with the exact loop sums."""
 import numpy as np
-from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri, solve
-from skfem import condense
-from skfem.utils import solver_direct_scipy
+from scipy.sparse.linalg import splu
+from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri
 
 # The tangent is symmetric (Newton on an energy): a minimum-degree ordering of A^T + A makes
-# SuperLU 2.5x faster than its default COLAMD at the 65 k dofs of the default coil (measured).
-_SOLVER = solver_direct_scipy(permc_spec="MMD_AT_PLUS_A")
+# SuperLU 2.5x faster than its default COLAMD at the 65 k dofs of the default coil (measured);
+# ``_newton`` factorizes with it.
 
 from coils.field import MU0
 from coils.geometry import coil_properties
@@ -60,7 +59,10 @@ def reluctivity(b, mu_r, j_s, iterations=40):
     for _ in range(iterations):
         f = MU0 * h + j_s * 2 / np.pi * np.arctan(a * h) - b
         slope = MU0 + j_s * 2 / np.pi * a / (1 + (a * h) ** 2)
-        h = h - f / slope
+        step = f / slope
+        h = h - step
+        if np.all(np.abs(step) <= 1e-13 * np.abs(h)):    # converged to rounding: stop
+            break
     slope = MU0 + j_s * 2 / np.pi * a / (1 + (a * h) ** 2)   # dB/dH
     nu = h / b
     return nu, (1 / slope - nu) / (2 * b * b)
@@ -92,8 +94,17 @@ class CoreSolution:
     """A solved field: ``field(rho, z, current)`` (T) scaled from the solved current (exact
     for a linear core, the chord value for a saturating one) and the chord inductance."""
 
-    def __init__(self, basis, a, current, inductance):
+    def __init__(self, basis, a, current, inductance, probes=None):
         self.basis, self.a, self.current, self.inductance = basis, a, current, inductance
+        # point-evaluation matrices by point set: finding the elements costs a second per
+        # footprint, the product a millisecond; solutions on one mesh may share them
+        self._probes = {} if probes is None else probes
+
+    def _probe(self, points):
+        key = points.tobytes()
+        if key not in self._probes:
+            self._probes[key] = self.basis.probes(points)
+        return self._probes[key]
 
     def _potential(self, rho, z):
         """A at points (shape of rho); zero beyond the far boundary (where the model puts it)."""
@@ -103,7 +114,7 @@ class CoreSolution:
         inside = ((rho < p[0].max()) & (z > p[1].min()) & (z < p[1].max()))
         out = np.zeros(rho.size)
         if inside.any():
-            out[inside] = self.basis.probes(np.vstack([rho[inside], z[inside]])) @ self.a
+            out[inside] = self._probe(np.vstack([rho[inside], z[inside]])) @ self.a
         return out.reshape(shape)
 
     def field_per_ampere(self, rho, z, current=1.0, h=2e-6):
@@ -132,25 +143,46 @@ def _problem(config, current):
     return basis, j, in_core, basis.get_dofs().all()
 
 
+CHORD_CONTRACTION = 0.5    # keep the factors while each step is under this times the last
+
+
 def _newton(config, basis, j, in_core, fixed, a, tol, max_newton):
-    """Newton's method on the full tangent from the potential ``a``; the solved potential."""
+    """Newton's method from the potential ``a``, the factors of the full tangent kept while
+    they converge: a step with the old factors (a chord step) is one back substitution,
+    about 20 times cheaper than assembling and factorizing. A chord step that is not under
+    CHORD_CONTRACTION times the last is not taken: the tangent is rebuilt where it stands,
+    so every step taken is a Newton step or a contracting chord step. The solved potential;
+    RuntimeError after ``max_newton`` Newton steps without convergence."""
     c = config.core
     a = a.copy()
-    for _ in range(max_newton):
+    free = np.setdiff1d(np.arange(basis.N), fixed)
+    factors, last, newton_steps = None, None, 0
+    while newton_steps < max_newton:
         prev = basis.interpolate(a)
         b_r, b_z = _flux_density(prev.grad, np.asarray(prev), basis.global_coordinates().value[0])
-        nu_core, dnu_core = reluctivity(np.hypot(b_r, b_z), c.relative_permeability,
-                                        c.saturation_polarization)
-        mask = in_core[:, None]
-        nu = np.where(mask, nu_core, 1 / MU0)
-        dnu = np.where(mask, dnu_core, 0.0)
-        k = _tangent.assemble(basis, prev=prev, nu=nu, dnu=dnu)
+        # the B-H law only where the iron is (a few per cent of the elements)
+        nu, dnu = np.full(b_r.shape, 1 / MU0), np.zeros(b_r.shape)
+        nu[in_core], dnu[in_core] = reluctivity(np.hypot(b_r[in_core], b_z[in_core]),
+                                                c.relative_permeability,
+                                                c.saturation_polarization)
+        fresh = factors is None
+        if fresh:
+            k = _tangent.assemble(basis, prev=prev, nu=nu, dnu=dnu)
+            factors = splu(k[free][:, free].tocsc(), permc_spec="MMD_AT_PLUS_A")
+            newton_steps += 1
         res = _residual.assemble(basis, prev=prev, nu=nu, J=j)
-        da = solve(*condense(k, res, D=fixed), solver=_SOLVER)
+        da = np.zeros(basis.N)
+        da[free] = factors.solve(res[free])
+        step = np.linalg.norm(da)
+        if not fresh and step > CHORD_CONTRACTION * last:
+            factors = None                 # not contracting: a Newton step from here instead
+            continue
         a += da
-        if np.linalg.norm(da) <= tol * max(np.linalg.norm(a), 1e-30):
-            break
-    return a
+        if step <= tol * max(np.linalg.norm(a), 1e-30):
+            return a
+        last = step
+    raise RuntimeError(f"the core's magnetostatic Newton iteration did not converge in "
+                       f"{max_newton} steps")
 
 
 def _linkage(basis, j, a):
@@ -173,12 +205,12 @@ def solutions_along(config, currents, tol=1e-8, max_newton=30):
     if currents.size == 0 or np.any(currents <= 0) or np.any(np.diff(currents) <= 0):
         raise ValueError("currents: must be positive and increasing")
     basis, j_unit, in_core, fixed = _problem(config, 1.0)
-    a, last = np.zeros(basis.N), None
+    a, last, probes = np.zeros(basis.N), None, {}
     for current in currents:
         start = a * (current / last) if last else a
         a = _newton(config, basis, j_unit * current, in_core, fixed, start, tol, max_newton)
         linkage = 2 * np.pi * _linkage(basis, j_unit, a)
-        yield CoreSolution(basis, a, current, linkage / current)
+        yield CoreSolution(basis, a, current, linkage / current, probes)
         last = current
 
 
