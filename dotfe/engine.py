@@ -38,6 +38,8 @@ class Engine:
 
     def close(self):
         if self.pool is not None:
-            self.pool.shutdown(wait=False, cancel_futures=True)
+            # wait for the pool's threads: shutting down without waiting left them writing to
+            # a closed pipe at exit, a traceback after a finished 10-design run (Errno 9)
+            self.pool.shutdown(wait=True, cancel_futures=True)
         if self.client is not None:
             self.client.close()
