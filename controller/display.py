@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cell.dots import dot_name  # noqa: F401  (the facade names dots as cell does)
 from coils.config import DOTS_PER_CELL
 from controller import scheduler
 from controller.build_cache import cached_coil_model, device_key

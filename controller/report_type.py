@@ -17,7 +17,8 @@ def _listed(items):
 
 
 def refresh_summary(result):
-    from controller.display import dot_name, dots_to_cells   # numba: only once there is a result
+    from cell.dots import dot_name
+    from controller.display import dots_to_cells   # numba: only once there is a result
     rec, plan = result.record, result.plan
     return {
         "braille": to_unicode(dots_to_cells(result.target_on)).rstrip("\u2800"),
@@ -147,8 +148,8 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
             raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
     display = build_display(config, surface, progress, cache)
     if translation.untranslated and progress:
-        listed = ", ".join(f"{ch!r} at offset {offset}" for offset, ch in translation.untranslated)
-        progress(f"a placeholder cell stands for the untranslated {listed} (--mark-unknown)")
+        progress(f"a placeholder cell stands for the untranslated "
+                 f"{translation.untranslated_listed()} (--mark-unknown)")
     every = pages(translation, display.cells_per_line)
     shown = every[:lines]
     if len(shown) < len(every) and progress:

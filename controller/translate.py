@@ -38,6 +38,10 @@ class Translation:
         ends = self.line_starts[1:] + [len(self.cells)]
         return [self.cells[a:b] for a, b in zip(self.line_starts, ends)]
 
+    def untranslated_listed(self) -> str:
+        """The untranslated characters as a user reads them: "'☺' at offset 5, ..."."""
+        return ", ".join(f"{ch!r} at offset {offset}" for offset, ch in self.untranslated)
+
     def to_json(self) -> dict:
         return {"text": self.text, "unicode": self.unicode, "brf": self.brf,
                 "table": self.table, "cells": [list(dots(c)) for c in self.cells],

@@ -71,8 +71,8 @@ def run(args) -> int:
     else:
         print(result.brf if args.brf else result.unicode)
     if result.untranslated:
-        listed = ", ".join(f"{ch!r} at offset {offset}" for offset, ch in result.untranslated)
-        print(f"braille-sim: warning: {UNKNOWN_PLACEHOLDER} stands for untranslated {listed}",
+        print(f"braille-sim: warning: {UNKNOWN_PLACEHOLDER} stands for untranslated "
+              f"{result.untranslated_listed()}",
               file=sys.stderr)
     return 0
 
