@@ -208,6 +208,9 @@ def test_brltty_as_the_client_of_a_listening_display(rig):
     server = r.serve(pace=False)          # listening before BRLTTY starts: it connects at once
     r.brltty.start()
     wait_until(lambda: server.connected, what="BRLTTY connecting")
+    # past BRLTTY's start message before a client writes, as ``started`` waits in server mode
+    # (writing at once lost the text once in CI: the client came before the driver was up)
+    wait_until(lambda: server.counts["refreshes"] >= 1, what="BRLTTY's first lines")
     r.client().writeText("abc")
     wait_until(shows(server, [cell(1), cell(1, 2), cell(1, 4)]), what="abc")
 
