@@ -65,29 +65,73 @@ def figure_field_against_force(space, plt):
     return fig
 
 
+# a failed design whose first reason says the plate has no second state: not an FE failure
+_NOT_BISTABLE = ("did not buckle", "cannot buckle", "not bistable")
+
+# fig. 3e's categories, each drawn once per design it holds: (label, marker, colour, size)
+MAP_CATEGORIES = (
+    ("feasible at dP = 0", "*", "k", 12),
+    ("feasible with assist", "+", "tab:green", 12),
+    ("wrinkles at fabrication (no axisymmetric threshold holds)", "v", "tab:brown", 8),
+    ("not bistable (no second state)", "_", "0.3", 10),
+    ("FE failed", "x", "tab:red", 7),
+    ("not computed / not checked", ".", "0.6", 6))
+
+
+def map_category(p):
+    """The one fig. 3e category of design point ``p`` (a label of MAP_CATEGORIES), or None
+    for a done, smooth design that is infeasible (only its constraint marks are drawn)."""
+    if p.status in ("missing", "unchecked"):
+        return "not computed / not checked"
+    if p.status == "failed":
+        bistable = not any(k in (p.reason or "") for k in _NOT_BISTABLE)
+        return "FE failed" if bistable else "not bistable (no second state)"
+    if p.wrinkled:
+        return "wrinkles at fabrication (no axisymmetric threshold holds)"
+    if p.feasible:
+        return "feasible at dP = 0"
+    return "feasible with assist" if p.feasible_with_assist else None
+
+
+def design_map_values(space):
+    """What fig. 3e draws: {category label: [(lambda, t mm)]} and, for the smooth done
+    designs only (a wrinkled plate's axisymmetric numbers do not hold), {"meets height" |
+    "meets blocking force" | "meets critical field": [(lambda, t mm)]}."""
+    cats = {label: [] for label, *_ in MAP_CATEGORIES}
+    meets = {f"meets {n}": [] for n in ("height", "blocking force", "critical field")}
+    for p in space.points:
+        where = (p.prestretch, p.thickness_mm)
+        category = map_category(p)
+        if category:
+            cats[category].append(where)
+        if p.status == "done" and not p.wrinkled:
+            for name in ("height", "blocking force", "critical field"):
+                if name not in p.binding():
+                    meets[f"meets {name}"].append(where)
+    return {"categories": cats, "meets": meets}
+
+
 def figure_design_map(space, plt):
-    """Fig. 3e: the (t, lambda) map, each constraint's region and the feasible designs."""
-    fig, ax = plt.subplots(figsize=(7, 5))
-    marks = {"height": ("s", "tab:blue", 11), "blocking force": ("D", "tab:orange", 8),
-             "critical field": ("o", "tab:red", 5)}
+    """Fig. 3e: the (t, lambda) map, each constraint's region and the feasible designs;
+    returns (figure, ``design_map_values``)."""
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    v = design_map_values(space)
+    marks = {"meets height": ("s", "tab:blue", 11), "meets blocking force": ("D", "tab:orange", 8),
+             "meets critical field": ("o", "tab:red", 5)}
     for name, (m, c, size) in marks.items():
-        ok = [p for p in space.points if p.status == "done" and name not in p.binding()]
-        ax.plot([p.prestretch for p in ok], [p.thickness_mm for p in ok], m, mfc="none",
-                mec=c, ms=size, label=f"meets {name}")
-    groups = (("feasible at dP = 0", lambda p: p.feasible, "*", "k", 12),
-              ("feasible with assist", lambda p: p.feasible_with_assist and not p.feasible,
-               "+", "tab:green", 12),
-              ("FE failed / not bistable", lambda p: p.status == "failed", "x", "0.6", 6))
-    for label, sel, m, c, size in groups:
-        pts = [p for p in space.points if sel(p)]
-        ax.plot([p.prestretch for p in pts], [p.thickness_mm for p in pts], m, color=c,
-                ms=size, label=label)
+        pts = v["meets"][name]
+        ax.plot([x for x, _ in pts], [y for _, y in pts], m, mfc="none", mec=c, ms=size,
+                label=name + " (smooth designs)")
+    for label, m, c, size in MAP_CATEGORIES:
+        pts = v["categories"][label]
+        if pts:
+            ax.plot([x for x, _ in pts], [y for _, y in pts], m, color=c, ms=size, label=label)
     ax.set_xlabel("pre-stretch lambda")
     ax.set_ylabel("thickness t (mm)")
     ax.set_title("design map (Fig. 3e)")
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
-    return fig
+    return fig, v
 
 
 def figure_pressure(space, surface, plt):
@@ -146,7 +190,7 @@ def plot_design_space(space, directory, surface=None):
     out.mkdir(parents=True, exist_ok=True)
     figures = {"fig3abc_against_thickness.png": figure_against_thickness(space, plt),
                "fig3d_field_against_force.png": figure_field_against_force(space, plt),
-               "fig3e_design_map.png": figure_design_map(space, plt),
+               "fig3e_design_map.png": figure_design_map(space, plt)[0],
                "fig4_pressure.png": figure_pressure(space, surface, plt)}
     paths = []
     for name, fig in figures.items():

@@ -7,7 +7,8 @@ constant over the slot (it moves over tens of ms, a slot lasts under 1 ms) and t
 when the slot begins, ``cell.snap`` then decides the dot's fate from a_d alone: it snaps when
 a_d passes a threshold, its *dynamic* critical field for this pulse shape and pressure. That
 threshold is found once per line and phase pressure, by bisection on the amplitude with the
-same 1-DOF drive-and-integrate ``Line.simulate`` runs (``cell.snap.run_from_rest``);
+same 1-DOF drive-and-integrate ``Line.simulate`` runs (``cell.snap.outcome_from_rest``, which
+stops each dot once its side is decided);
 afterwards a slot costs one matrix-vector product. ``tests/test_slot_model.py`` checks its
 windows against ``Line.simulate``, and ``tests/test_firmware.py`` whole refreshes.
 
@@ -26,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cell.snap import run_from_rest
+from cell.snap import outcome_from_rest, start_position
 
 
 BISECTIONS = 14            # a bracket of 12 % refined to 1e-5 of B_c
@@ -58,6 +59,7 @@ class SlotModel:
         self.times = np.arange(int(np.ceil(span / self.dt)) + 1) * self.dt
         self.shape = drive.field_drive(self.times, width) / self.peak_field_current
         self._cache = {}
+        self._starts = {}          # (pressure, ON) -> the dots' rest positions
 
     def thresholds(self, pressure):
         """The dots' dynamic critical fields at chamber pressure dP (Pa), both directions:
@@ -130,8 +132,12 @@ class SlotModel:
         on = direction == "on_to_off"
         toward_off = 1.0 if on else -1.0
         beta_field = toward_off * np.outer(self.shape, amplitude / b0)
-        _, _, now_on = run_from_rest(dots.snap, beta_field, beta_p, np.full(len(dots), on),
-                                     self.dt, record_every=len(self.times))
+        start = self._starts.get((pressure, on))
+        if start is None:
+            start = self._starts[pressure, on] = start_position(dots.snap, beta_p,
+                                                               np.full(len(dots), on))
+        now_on = outcome_from_rest(dots.snap, beta_field, beta_p, np.full(len(dots), on),
+                                   self.dt, start)
         return now_on != on
 
     def _window(self, pressure, direction):

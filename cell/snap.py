@@ -73,15 +73,33 @@ def _path_value(xs, bs, x):
     n = xs.shape[0]
     if x >= xs[n - 1]:
         return bs[n - 1] + (bs[n - 1] - bs[n - 2]) / (xs[n - 1] - xs[n - 2]) * (x - xs[n - 1])
-    lo, hi = 0, n - 1
+    lo = _segment(xs, x)
+    w = (x - xs[lo]) / (xs[lo + 1] - xs[lo])
+    return (1.0 - w) * bs[lo] + w * bs[lo + 1]
+
+
+@numba.njit(cache=True)
+def _segment(xs, x):
+    """The k with xs[k] <= x < xs[k + 1], for xs[0] < x < xs[-1] (bisection)."""
+    lo, hi = 0, xs.shape[0] - 1
     while hi - lo > 1:
         mid = (lo + hi) // 2
         if xs[mid] <= x:
             lo = mid
         else:
             hi = mid
-    w = (x - xs[lo]) / (xs[hi] - xs[lo])
-    return (1.0 - w) * bs[lo] + w * bs[hi]
+    return lo
+
+
+@numba.njit(cache=True)
+def _step(xs, bs, gain, damping, x, v, a, beta, dt):
+    """One velocity-Verlet step to drive ``beta`` (damping = zeta omega): (x, v, a) after it."""
+    x_new = x + v * dt + 0.5 * a * dt * dt
+    v_half = v + 0.5 * a * dt
+    f = gain * (beta - _path_value(xs, bs, x_new))
+    # implicit in the damping term: stable for any zeta at this step
+    v_new = (v_half + 0.5 * dt * f) / (1.0 + damping * dt)
+    return x_new, v_new, f - 2 * damping * v_new
 
 
 @numba.njit(cache=True)
@@ -94,16 +112,73 @@ def _integrate(xs, bs, gain, omega, zeta, x, v, beta, dt, record_every):
     for d in range(n_dots):
         a = gain[d] * (beta[0, d] - _path_value(xs[d], bs[d], x[d])) - 2 * zeta[d] * omega[d] * v[d]
         for s in range(1, n_steps):
-            x_new = x[d] + v[d] * dt + 0.5 * a * dt * dt
-            v_half = v[d] + 0.5 * a * dt
-            f = gain[d] * (beta[s, d] - _path_value(xs[d], bs[d], x_new))
-            # implicit in the damping term: stable for any zeta at this step
-            v_new = (v_half + 0.5 * dt * f) / (1.0 + zeta[d] * omega[d] * dt)
-            a = f - 2 * zeta[d] * omega[d] * v_new
-            x[d], v[d] = x_new, v_new
+            x[d], v[d], a = _step(xs[d], bs[d], gain[d], zeta[d] * omega[d], x[d], v[d], a,
+                                  beta[s, d], dt)
+            x_new = x[d]
             if s % record_every == 0:
                 out[s // record_every, d] = x_new
     return out[:k + (n_steps - 1) // record_every]
+
+
+DECIDE_EVERY = 8             # steps between the early-decision checks of ``outcome_from_rest``
+CLIMB_MARGIN = 0.9           # ... decided when the kinetic energy is under this share of the climb
+
+
+@numba.njit(cache=True)
+def _potential_nodes(xs, bs, beta):
+    """U at the path's nodes for a constant drive beta, per unit gain: int (b - beta) dx from
+    the first node (b is linear between nodes, so the trapezoid is exact)."""
+    u = np.empty(xs.shape[0])
+    u[0] = 0.0
+    for j in range(1, xs.shape[0]):
+        u[j] = u[j - 1] + (xs[j] - xs[j - 1]) * (0.5 * (bs[j] + bs[j - 1]) - beta)
+    return u
+
+
+@numba.njit(cache=True)
+def _potential_at(xs, bs, u, beta, x):
+    """U(x) per unit gain on the same terms, the path's end slopes continued outside it."""
+    n = xs.shape[0]
+    lo = 0
+    if x >= xs[n - 1]:
+        lo = n - 1
+    elif x > xs[0]:
+        lo = _segment(xs, x)
+    return u[lo] + (x - xs[lo]) * (0.5 * (bs[lo] + _path_value(xs, bs, x)) - beta)
+
+
+@numba.njit(cache=True)
+def _decided(xs, u, x, energy, u_x):
+    """Whether a dot at x with energy ``energy`` (per unit gain) can no longer cross FLAT:
+    some node between it and FLAT (FLAT included) stands higher than the energy by more than
+    the margin. Its energy only falls once the drive is constant (damping), so its side is
+    then the side it ends on."""
+    for j in range(xs.shape[0]):
+        between = (x < xs[j] <= FLAT) if x < FLAT else (FLAT <= xs[j] < x)
+        if between and energy - u_x < CLIMB_MARGIN * (u[j] - u_x):
+            return True
+    return False
+
+
+@numba.njit(cache=True)
+def _outcome(xs, bs, gain, omega, zeta, x, v, beta, dt, constant_from):
+    """``_integrate``'s dynamics without the history, each dot stopped as soon as its side is
+    decided (``_decided``) once the drive is constant (from step ``constant_from``); the x at
+    which each stopped."""
+    n_steps, n_dots = beta.shape
+    for d in range(n_dots):
+        beta_end = beta[n_steps - 1, d]
+        u = _potential_nodes(xs[d], bs[d], beta_end)
+        a = gain[d] * (beta[0, d] - _path_value(xs[d], bs[d], x[d])) - 2 * zeta[d] * omega[d] * v[d]
+        for s in range(1, n_steps):
+            x[d], v[d], a = _step(xs[d], bs[d], gain[d], zeta[d] * omega[d], x[d], v[d], a,
+                                  beta[s, d], dt)
+            x_new, v_new = x[d], v[d]
+            if s >= constant_from and s % DECIDE_EVERY == 0:
+                u_x = _potential_at(xs[d], bs[d], u, beta_end, x_new)
+                if _decided(xs[d], u, x_new, 0.5 * v_new * v_new / gain[d] + u_x, u_x):
+                    break
+    return x
 
 
 @dataclass
@@ -189,6 +264,13 @@ def rest_position(model, beta_p, on):
     return model.equilibrium(np.asarray(beta_p, float), np.where(on, 0, 2))
 
 
+def start_position(model, beta_p, on):
+    """Where ``run_from_rest`` starts each dot: ``rest_position``, or the well's bottom
+    (x = 0 or 2) where the pressure's drive alone has snapped it out of its well."""
+    x0 = rest_position(model, beta_p, on)
+    return np.where(np.isnan(x0), np.where(on, 0.0, 2.0), x0)
+
+
 def run_from_rest(model, beta_field, beta_p, on, dt, record_every=1):
     """The one-DOF drive-and-integrate of dots under a pulse (the line, the slot model and the
     margins all run a pulse through this): each dot of ``model`` starts at rest in its well
@@ -201,9 +283,26 @@ def run_from_rest(model, beta_field, beta_p, on, dt, record_every=1):
     (pressure snaps are the caller's to find). Returns (x every ``record_every`` steps, final
     x, ON after the run: final x < FLAT)."""
     beta_p = np.asarray(beta_p, float)
-    side = np.where(on, 0.0, 2.0)
-    x0 = rest_position(model, beta_p if beta_p.ndim == 1 else beta_p[0], on)
-    x0 = np.where(np.isnan(x0), side, x0)
+    x0 = start_position(model, beta_p if beta_p.ndim == 1 else beta_p[0], on)
     hist, x, _ = model.integrate(x0, np.zeros(len(x0)), beta_field + beta_p, dt,
                                  record_every=record_every)
     return hist, x, x < FLAT
+
+
+def outcome_from_rest(model, beta_field, beta_p, on, dt, start=None):
+    """The dots' states after the run ``run_from_rest`` makes (its ``now_on``), without its
+    history: a dot is followed until its side of FLAT is decided, not to the end of the run.
+    Once the drive is constant its energy (kinetic plus the path's potential) can only fall,
+    so a dot that cannot climb the potential between it and FLAT stays on its side
+    (``CLIMB_MARGIN`` leaves a tenth of the climb for the integrator's energy error, which at
+    STEPS_PER_PERIOD is ~0.3 %). The slot model's bisections run it some thousand times, at
+    one pressure each from the same ``start`` (``start_position``; computed when not given)."""
+    beta_p = np.asarray(beta_p, float)
+    x = start_position(model, beta_p if beta_p.ndim == 1 else beta_p[0], on) if start is None \
+        else np.array(start, float)
+    beta = np.ascontiguousarray(beta_field + beta_p, dtype=float)
+    varying = np.nonzero(np.any(beta != beta[-1], axis=1))[0]
+    constant_from = int(varying[-1]) + 1 if varying.size else 0
+    x = _outcome(model.path_x, model.path_b, model.gain, model.omega, model.zeta, x,
+                 np.zeros(len(x)), beta, float(dt), constant_from)
+    return x < FLAT

@@ -11,45 +11,17 @@ initial permeability mu_r, saturation polarization J_s; Newton's method on the f
 tangent (nu + 2 dnu/d|B|^2 B (x) B). With mu_r = 1 the model is the air-core coil, which the
 tests compare with the exact loop sums."""
 import numpy as np
+from scipy.sparse import coo_matrix
 from scipy.sparse.linalg import splu
-from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri
+from skfem import Basis, BilinearForm, ElementTriP2, LinearForm
 
 # The tangent is symmetric (Newton on an energy): a minimum-degree ordering of A^T + A makes
 # SuperLU 2.5x faster than its default COLAMD at the 65 k dofs of the default coil (measured);
 # ``_newton`` factorizes with it.
 
+from coils.core_mesh import TensorProbes, core_mesh
 from coils.field import MU0
 from coils.geometry import coil_properties
-
-RADIUS_FACTOR = 8.0
-
-
-def _graded(breaks, fine, far, growth=1.25):
-    """Sorted coordinates: spacing ``fine`` between ``breaks``, growing to ``far``."""
-    pts = []
-    for lo, hi in zip(breaks, breaks[1:]):
-        n = max(2, int(np.ceil((hi - lo) / fine)))
-        pts.append(np.linspace(lo, hi, n + 1)[:-1])
-    pts.append([breaks[-1]])
-    x, step = breaks[-1], fine
-    while x < far:
-        step *= growth
-        x += step
-        pts.append([x])
-    return np.concatenate(pts)
-
-
-def core_mesh(config, fine=50e-6):
-    g, c = config.coil, config.core
-    far = RADIUS_FACTOR * max(g.length, g.outer_radius)
-    r_breaks = sorted({0.0, c.radius, g.inner_radius, g.outer_radius,
-                       g.outer_radius + 2.5e-3})
-    r = _graded(r_breaks, fine, far)
-    top = [0.0, g.gap_to_dot, g.gap_to_dot + 1e-3]
-    z_up = _graded(top, fine, far)
-    z_down = -_graded(sorted({0.0, c.length, g.length, g.length + 1e-3}), fine, far)[::-1]
-    return MeshTri.init_tensor(r, np.unique(np.concatenate([z_down, z_up])))
-
 
 def reluctivity(b, mu_r, j_s, iterations=40):
     """(nu, dnu/d(B^2)) of the arctangent B-H law at flux densities ``b`` (T, array)."""
@@ -77,17 +49,84 @@ def _tangent(u, v, w):
     r = w.x[0]
     bu_r, bu_z = _flux_density(u.grad, u, r)
     bv_r, bv_z = _flux_density(v.grad, v, r)
-    b_r, b_z = _flux_density(w.prev.grad, w.prev, r)
     return (w.nu * (bu_r * bv_r + bu_z * bv_z)
-            + 2 * w.dnu * (b_r * bu_r + b_z * bu_z) * (b_r * bv_r + b_z * bv_z)) * r
+            + 2 * w.dnu * (w.b_r * bu_r + w.b_z * bu_z) * (w.b_r * bv_r + w.b_z * bv_z)) * r
+
+
+@BilinearForm
+def _vacuum_tangent(u, v, w):
+    """The tangent where nu = 1/mu0 (air, copper): constant."""
+    r = w.x[0]
+    bu_r, bu_z = _flux_density(u.grad, u, r)
+    bv_r, bv_z = _flux_density(v.grad, v, r)
+    return (bu_r * bv_r + bu_z * bv_z) * r / MU0
 
 
 @LinearForm
-def _residual(v, w):
-    r = w.x[0]
-    b_r, b_z = _flux_density(w.prev.grad, w.prev, r)
-    bv_r, bv_z = _flux_density(v.grad, v, r)
-    return (w.J * v - w.nu * (b_r * bv_r + b_z * bv_z)) * r
+def _magnetic_load(v, w):
+    """int nu B(a) . B(v) r: the field's part of the residual (B of the potential given)."""
+    bv_r, bv_z = _flux_density(v.grad, v, w.x[0])
+    return w.nu * (w.b_r * bv_r + w.b_z * bv_z) * w.x[0]
+
+
+@LinearForm
+def _source(v, w):
+    return w.J * v * w.x[0]
+
+
+class CoreProblem:
+    """The discrete problem on one mesh. Air and copper are linear (nu = 1/mu0), so their part
+    of the tangent is a constant matrix, assembled once; only the iron's elements (a few per
+    cent) are assembled at each Newton step, on their own basis."""
+
+    def __init__(self, config):
+        g, c = config.coil, config.core
+        mesh = core_mesh(config)
+        self.config, self.basis = config, Basis(mesh, ElementTriP2())
+        mid = mesh.p[:, mesh.t].mean(axis=1)
+        in_coil = ((mid[0] > g.inner_radius) & (mid[0] < g.outer_radius)
+                   & (mid[1] > -g.length) & (mid[1] < 0))
+        in_core = (mid[0] < c.radius) & (mid[1] > -c.length) & (mid[1] < 0) & c.enabled
+        air = Basis(mesh, ElementTriP2(), elements=np.nonzero(~in_core)[0])
+        self.air_stiffness = _vacuum_tangent.assemble(air)
+        self.iron = None               # an air coil: the problem is linear
+        if in_core.any():
+            self.iron = Basis(mesh, ElementTriP2(), elements=np.nonzero(in_core)[0])
+            self._iron_radius = np.asarray(self.iron.global_coordinates())[0]
+        n = coil_properties(g).turns
+        j_unit = np.where(in_coil, n / ((g.outer_radius - g.inner_radius) * g.length), 0.0)
+        self.source_per_ampere = _source.assemble(self.basis, J=np.repeat(
+            j_unit[:, None], self.basis.X.shape[1], axis=1))      # per quadrature point
+        self.free = np.setdiff1d(np.arange(self.basis.N), self.basis.get_dofs().all())
+
+    def iron_state(self, a):
+        """(B_r, B_z, nu, dnu/d(B^2)) at the iron's quadrature points for the potential a."""
+        if self.iron is None:
+            return None
+        prev = self.iron.interpolate(a)
+        b_r, b_z = _flux_density(prev.grad, np.asarray(prev), self._iron_radius)
+        c = self.config.core
+        nu, dnu = reluctivity(np.hypot(b_r, b_z), c.relative_permeability,
+                              c.saturation_polarization)
+        return b_r, b_z, nu, dnu
+
+    def residual(self, a, current, state):
+        res = current * self.source_per_ampere - self.air_stiffness @ a
+        if state is None:
+            return res
+        b_r, b_z, nu, _ = state
+        return res - _magnetic_load.assemble(self.iron, nu=nu, b_r=b_r, b_z=b_z)
+
+    def iron_tangent(self, state):
+        """The iron elements' part of the tangent (the rest is ``air_stiffness``)."""
+        if state is None:
+            return None
+        b_r, b_z, nu, dnu = state
+        return _tangent.assemble(self.iron, nu=nu, dnu=dnu, b_r=b_r, b_z=b_z)
+
+    def linkage(self, a):
+        """int J A dV / (2 pi) per ampere of the winding's current."""
+        return self.source_per_ampere @ a
 
 
 class CoreSolution:
@@ -96,15 +135,8 @@ class CoreSolution:
 
     def __init__(self, basis, a, current, inductance, probes=None):
         self.basis, self.a, self.current, self.inductance = basis, a, current, inductance
-        # point-evaluation matrices by point set: finding the elements costs a second per
-        # footprint, the product a millisecond; solutions on one mesh may share them
-        self._probes = {} if probes is None else probes
-
-    def _probe(self, points):
-        key = points.tobytes()
-        if key not in self._probes:
-            self._probes[key] = self.basis.probes(points)
-        return self._probes[key]
+        # point evaluation (``TensorProbes``): solutions on one mesh may share it
+        self._probes = TensorProbes(basis) if probes is None else probes
 
     def _potential(self, rho, z):
         """A at points (shape of rho); zero beyond the far boundary (where the model puts it)."""
@@ -114,7 +146,7 @@ class CoreSolution:
         inside = ((rho < p[0].max()) & (z > p[1].min()) & (z < p[1].max()))
         out = np.zeros(rho.size)
         if inside.any():
-            out[inside] = self._probe(np.vstack([rho[inside], z[inside]])) @ self.a
+            out[inside] = self._probes.matrix(np.vstack([rho[inside], z[inside]])) @ self.a
         return out.reshape(shape)
 
     def field_per_ampere(self, rho, z, current=1.0, h=2e-6):
@@ -128,74 +160,70 @@ class CoreSolution:
         return (-d_az * scale).reshape(rho.shape), (d_ra / r * scale).reshape(rho.shape)
 
 
-def _problem(config, current):
-    """(basis, current density per quadrature point at ``current``, core mask, fixed dofs)."""
-    g, c = config.coil, config.core
-    mesh = core_mesh(config)
-    basis = Basis(mesh, ElementTriP2())
-    mid = mesh.p[:, mesh.t].mean(axis=1)
-    in_coil = ((mid[0] > g.inner_radius) & (mid[0] < g.outer_radius)
-               & (mid[1] > -g.length) & (mid[1] < 0))
-    in_core = (mid[0] < c.radius) & (mid[1] > -c.length) & (mid[1] < 0) & c.enabled
-    n = coil_properties(g).turns
-    j_cells = np.where(in_coil, n * current / ((g.outer_radius - g.inner_radius) * g.length), 0)
-    j = np.repeat(j_cells[:, None], basis.X.shape[1], axis=1)  # per quadrature point
-    return basis, j, in_core, basis.get_dofs().all()
+class _CondensedTangent:
+    """The Newton steps' linear solves by static condensation of the linear region. Only the
+    iron's dofs I see the B-H law; the other free dofs O (air, copper, far field) enter a
+    constant block. So K_OO is factorized once, and with the iron's boundary dofs J (the only
+    ones K_OI couples to) the constant C = K_JO K_OO^-1 K_OJ is formed once. A Newton step
+    then factorizes the iron's Schur complement S = K_II - C (a few thousand dofs; some
+    milliseconds) and costs two back substitutions of K_OO: exact Newton steps (the same
+    solution as factorizing the whole tangent, to rounding) at a fraction of the cost."""
+
+    def __init__(self, problem):
+        basis, free = problem.basis, problem.free
+        touched = np.zeros(basis.N, bool)
+        if problem.iron is not None:
+            touched[problem.iron.element_dofs.ravel()] = True
+        self.free_iron, self.free_other = free[touched[free]], free[~touched[free]]
+        k = problem.air_stiffness.tocsr()
+        o, i = self.free_other, self.free_iron
+        self.k_ii_air = k[i][:, i]
+        self.k_oi = k[o][:, i].tocsc()
+        self.k_oo = splu(k[o][:, o].tocsc(), permc_spec="MMD_AT_PLUS_A")
+        boundary = np.nonzero(np.diff(self.k_oi.indptr))[0]   # local to I: K_OI's columns
+        if not len(i):
+            return
+        coupling = self.k_oi[:, boundary].toarray()
+        block = coupling.T @ self.k_oo.solve(coupling)
+        rows, cols = np.meshgrid(boundary, boundary, indexing="ij")
+        self.coupled = coo_matrix((block.ravel(), (rows.ravel(), cols.ravel())),
+                                  shape=(len(i),) * 2).tocsr()
+
+    def solve(self, iron_tangent, res):
+        """The step da (on all dofs, 0 where fixed) for the iron's tangent (assembled on its
+        elements alone) and the residual ``res``."""
+        i, o = self.free_iron, self.free_other
+        da = np.zeros(len(res))
+        if iron_tangent is None:                   # no iron: K_OO is the whole tangent
+            da[o] = self.k_oo.solve(res[o])
+            return da
+        schur = splu((self.k_ii_air + iron_tangent.tocsr()[i][:, i] - self.coupled).tocsc(),
+                     permc_spec="MMD_AT_PLUS_A")
+        y = self.k_oo.solve(res[o])
+        da[i] = schur.solve(res[i] - self.k_oi.T @ y)
+        da[o] = self.k_oo.solve(res[o] - self.k_oi @ da[i])
+        return da
 
 
-CHORD_CONTRACTION = 0.5    # keep the factors while each step is under this times the last
-
-
-def _newton(config, basis, j, in_core, fixed, a, tol, max_newton):
-    """Newton's method from the potential ``a``, the factors of the full tangent kept while
-    they converge: a step with the old factors (a chord step) is one back substitution,
-    about 20 times cheaper than assembling and factorizing. A chord step that is not under
-    CHORD_CONTRACTION times the last is not taken: the tangent is rebuilt where it stands,
-    so every step taken is a Newton step or a contracting chord step. The solved potential;
-    RuntimeError after ``max_newton`` Newton steps without convergence."""
-    c = config.core
+def _newton(problem, current, a, tol, max_newton, linear=None):
+    """Newton's method from the potential ``a``, each step's linear solve by ``linear`` (a
+    ``_CondensedTangent`` of the problem, built if not given). The solved potential;
+    RuntimeError after ``max_newton`` steps without convergence."""
     a = a.copy()
-    free = np.setdiff1d(np.arange(basis.N), fixed)
-    factors, last, newton_steps = None, None, 0
-    while newton_steps < max_newton:
-        prev = basis.interpolate(a)
-        b_r, b_z = _flux_density(prev.grad, np.asarray(prev), basis.global_coordinates().value[0])
-        # the B-H law only where the iron is (a few per cent of the elements)
-        nu, dnu = np.full(b_r.shape, 1 / MU0), np.zeros(b_r.shape)
-        nu[in_core], dnu[in_core] = reluctivity(np.hypot(b_r[in_core], b_z[in_core]),
-                                                c.relative_permeability,
-                                                c.saturation_polarization)
-        fresh = factors is None
-        if fresh:
-            k = _tangent.assemble(basis, prev=prev, nu=nu, dnu=dnu)
-            factors = splu(k[free][:, free].tocsc(), permc_spec="MMD_AT_PLUS_A")
-            newton_steps += 1
-        res = _residual.assemble(basis, prev=prev, nu=nu, J=j)
-        da = np.zeros(basis.N)
-        da[free] = factors.solve(res[free])
-        step = np.linalg.norm(da)
-        if not fresh and step > CHORD_CONTRACTION * last:
-            factors = None                 # not contracting: a Newton step from here instead
-            continue
+    linear = linear or _CondensedTangent(problem)
+    for _ in range(max_newton):
+        state = problem.iron_state(a)
+        da = linear.solve(problem.iron_tangent(state), problem.residual(a, current, state))
         a += da
-        if step <= tol * max(np.linalg.norm(a), 1e-30):
+        if np.linalg.norm(da) <= tol * max(np.linalg.norm(a), 1e-30):
             return a
-        last = step
     raise RuntimeError(f"the core's magnetostatic Newton iteration did not converge in "
                        f"{max_newton} steps")
 
 
-def _linkage(basis, j, a):
-    """int J A dV / (2 pi) over the winding (J at the solved current)."""
-    return LinearForm(lambda v, w: w.J * v * w.x[0]).assemble(basis, J=j) @ a
-
-
 def solve_core(config, current=1.0, tol=1e-8, max_newton=30):
     """Solve the coil with its core at ``current`` A; a ``CoreSolution``."""
-    basis, j, in_core, fixed = _problem(config, current)
-    a = _newton(config, basis, j, in_core, fixed, np.zeros(basis.N), tol, max_newton)
-    inductance = 2 * np.pi * _linkage(basis, j, a) / current ** 2
-    return CoreSolution(basis, a, current, inductance)
+    return next(solutions_along(config, [current], tol, max_newton))
 
 
 def solutions_along(config, currents, tol=1e-8, max_newton=30):
@@ -204,13 +232,14 @@ def solutions_along(config, currents, tol=1e-8, max_newton=30):
     currents = np.asarray(currents, float)
     if currents.size == 0 or np.any(currents <= 0) or np.any(np.diff(currents) <= 0):
         raise ValueError("currents: must be positive and increasing")
-    basis, j_unit, in_core, fixed = _problem(config, 1.0)
-    a, last, probes = np.zeros(basis.N), None, {}
+    problem = CoreProblem(config)
+    a, last, probes = problem.basis.zeros(), None, TensorProbes(problem.basis)
+    linear = _CondensedTangent(problem)
     for current in currents:
         start = a * (current / last) if last else a
-        a = _newton(config, basis, j_unit * current, in_core, fixed, start, tol, max_newton)
-        linkage = 2 * np.pi * _linkage(basis, j_unit, a)
-        yield CoreSolution(basis, a, current, linkage / current, probes)
+        a = _newton(problem, current, start, tol, max_newton, linear)
+        inductance = 2 * np.pi * problem.linkage(a) / current      # the chord psi / i
+        yield CoreSolution(problem.basis, a, current, inductance, probes)
         last = current
 
 
@@ -222,12 +251,32 @@ def flux_linkage_curve(config, currents, tol=1e-8, max_newton=30):
                      for s in solutions_along(config, currents, tol, max_newton)])
 
 
-def own_field_curve(config, currents, tol=1e-8, max_newton=30):
-    """The effective field (T, ``coils.effective``) at the coil's own dot at each of the
-    positive, increasing ``currents`` (A): the saturating core's field, not the chord."""
+def own_effective_field(config, solution):
+    """The effective field (T, ``coils.effective``) a ``CoreSolution`` puts on the coil's own
+    dot at its solved current: the saturating core's field, not the chord."""
     from coils.effective import effective_field
     layout = config.layout
-    return np.array([effective_field(s.field_per_ampere, [0.0], config.coil.gap_to_dot,
-                                     layout.dot_diameter / 2, layout.weighting,
-                                     current=s.current)[0]
+    return effective_field(solution.field_per_ampere, [0.0], config.coil.gap_to_dot,
+                           layout.dot_diameter / 2, layout.weighting,
+                           current=solution.current)[0]
+
+
+def own_field_curve(config, currents, tol=1e-8, max_newton=30):
+    """``own_effective_field`` at each of the positive, increasing ``currents`` (A)."""
+    return np.array([own_effective_field(config, s)
                      for s in solutions_along(config, currents, tol, max_newton)])
+
+
+def chord_and_field_curve(config, currents, tol=1e-8, max_newton=30):
+    """(the ``CoreSolution`` at 1 A, ``own_field_curve`` at ``currents``) from one
+    continuation, 1 A taking its place among the currents: one mesh and one condensation
+    for the coil model's chord (its field maps and inductance) and its saturation."""
+    currents = np.asarray(currents, float)
+    along = np.union1d(currents, [1.0])
+    chord, curve = None, {}
+    for s in solutions_along(config, along, tol, max_newton):
+        if s.current == 1.0:
+            chord = s
+        if s.current in currents:
+            curve[s.current] = own_effective_field(config, s)
+    return chord, np.array([curve[c] for c in currents])

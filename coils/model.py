@@ -127,21 +127,26 @@ def slot_period(width, slot_gap, drive=None):
     return width + decay + slot_gap
 
 
-def coil_field_model(config):
-    """(field function for the own dot, cheaper one for the neighbours, inductance H)."""
+def _core_fe():
+    try:
+        from coils import core_fe  # scikit-fem only when a core asks for it
+    except ImportError:
+        raise ValueError("core.enabled: the soft-magnetic core model is not available "
+                         "in this version; set core.enabled to false") from None
+    return core_fe
+
+
+def coil_field_model(config, curve_currents=()):
+    """(field function for the own dot, cheaper one for the neighbours, inductance H, the own
+    dot's effective field T at each of ``curve_currents`` A, or None for an air coil)."""
     g = config.coil
     n = coil_properties(g).turns
     if config.core.enabled:
-        try:
-            from coils.core_fe import solve_core  # scikit-fem only when a core asks for it
-        except ImportError:
-            raise ValueError("core.enabled: the soft-magnetic core model is not available "
-                             "in this version; set core.enabled to false") from None
-        solution = solve_core(config, current=1.0)
-        return solution.field_per_ampere, solution.field_per_ampere, solution.inductance
+        chord, curve = _core_fe().chord_and_field_curve(config, curve_currents)
+        return chord.field_per_ampere, chord.field_per_ampere, chord.inductance, curve
     coil = AirCoreCoil.from_geometry(g, n)
     inductance = air_core_inductance(g.inner_radius, g.outer_radius, g.length, n)
-    return coil.field, coil.coarse().field, inductance
+    return coil.field, coil.coarse().field, inductance, None
 
 
 FIELD_CURVE_POINTS = 8     # FE solves of the saturating core's field at the own dot
@@ -156,24 +161,27 @@ def graded_currents(config, resistance, points):
     return top * (np.arange(points + 1) / points) ** FLUX_GRADING
 
 
-def own_field_curve(config, resistance, own_per_ampere):
+def own_field_curve(config, resistance, own_per_ampere, core_field=None):
     """(currents A, own dot's effective field T) from 0 to FLUX_HEADROOM V / R: the
-    saturating core's FE (``coils.core_fe.own_field_curve``), or the air coil's line."""
+    saturating core's FE (``coils.core_fe.own_field_curve``; ``core_field``, its values at
+    the currents, when solved already), or the air coil's line."""
     currents = graded_currents(config, resistance, FIELD_CURVE_POINTS)
     if not config.core.enabled:
         return currents[[0, -1]], own_per_ampere * currents[[0, -1]]
-    from coils.core_fe import own_field_curve as core_curve
-    return currents, np.r_[0.0, core_curve(config, currents[1:])]
+    if core_field is None:
+        core_field = _core_fe().own_field_curve(config, currents[1:])
+    return currents, np.r_[0.0, core_field]
 
 
 def coil_model(config):
     """The ``CoilModel`` of a ``CoilSystemConfig``."""
     props = coil_properties(config.coil)
-    own, far, inductance = coil_field_model(config)
+    currents = graded_currents(config, props.resistance, FIELD_CURVE_POINTS)[1:]
+    own, far, inductance, core_field = coil_field_model(config, currents)
     matrix = crosstalk_matrix(own, config.layout, config.coil.gap_to_dot, far_field=far)
     summary = neighbour_summary(matrix, config.layout)
     distance, neighbour = summary["neighbours"][0]
-    curve = own_field_curve(config, props.resistance, summary["own_T_per_A"])
+    curve = own_field_curve(config, props.resistance, summary["own_T_per_A"], core_field)
     return CoilModel(turns=props.turns, resistance=props.resistance, inductance=inductance,
                      wheeler_inductance=props.wheeler_inductance,
                      copper_mass=props.copper_mass, heat_capacity=props.heat_capacity,

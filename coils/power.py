@@ -7,7 +7,7 @@ import numpy as np
 
 from coils.config import DOTS_PER_CELL
 from coils.drive import PulseLibrary, simulate
-from coils.model import coil_model, equivalent_current, slot_period
+from coils.model import Drive, coil_model, equivalent_current, slot_period
 
 
 def worst_case_slots(n_dots, at_once):
@@ -72,20 +72,43 @@ def pulse_figures(config, model, run, group_run, critical_field):
     }
 
 
-def line_figures(config, runs):
-    """Worst-case line refresh (every dot flips), in groups of up to max_simultaneous."""
+def pulses_energy(drive, widths):
+    """Energy (J) a refresh's coil pulses of ``widths`` (s) draw by the closed-form drive
+    (``coils.model.Drive``: a linear coil on an ideal rail): the one booking of `type`'s
+    firmware and of the closed-form line figure here."""
+    energy = {}
+    for w in widths:
+        if w not in energy:
+            energy[w] = drive.energy(w)[0]
+    return float(sum(energy[w] for w in widths))
+
+
+def closed_form_line_energy(config, drive):
+    """Energy (J) of the worst-case refresh's coil pulses (every dot one full pulse) by the
+    closed-form ``drive``: what `type` reports for a refresh in which every dot flips."""
+    n_dots = DOTS_PER_CELL * config.layout.cells_per_line
+    return pulses_energy(drive, [config.pulse.width] * n_dots)
+
+
+def line_figures(config, runs, drive):
+    """Worst-case line refresh (every dot flips), in groups of up to max_simultaneous. Its
+    coil-pulse energy twice: by the SPICE transients (the saturating core, the sagging rail)
+    and by the closed-form ``drive`` (``closed_form_line_energy``, what `type` books)."""
     n_dots = DOTS_PER_CELL * config.layout.cells_per_line
     at_once = config.limits.max_simultaneous_coils
     slots = worst_case_slots(n_dots, at_once)
     full, rest = divmod(n_dots, at_once)
     energy = full * drawn_energy(*runs[at_once]) + (drawn_energy(*runs[rest]) if rest else 0.0)
+    closed = closed_form_line_energy(config, drive)
     spec, waveforms, shared = runs[at_once]
     single = runs[1][2]
     sag = 1 - _held_current(spec, waveforms) / _held_current(*runs[1][:2])
     return {"dots": n_dots, "coils_at_once": at_once, "slots": slots,
             "refresh_time_ms": slots * slot_period(config.pulse.width, config.pulse.slot_gap)
             * 1e3,
-            "energy_mJ": energy * 1e3,
+            "coil_pulse_energy_spice_mJ": energy * 1e3,
+            "coil_pulse_energy_closed_form_mJ": closed * 1e3,
+            "closed_form_below_spice_percent": 100 * (1 - closed / energy),
             "peak_supply_current_A": float(np.max(-waveforms["i_vsupply"])),
             "peak_rail_current_A": float(sum(shared.peak_current)),
             "rail_droop_V": shared.rail_droop, "single_coil_rail_droop_V": single.rail_droop,
@@ -94,7 +117,7 @@ def line_figures(config, runs):
 
 def session_figures(config, model, line, pulse):
     s, b = config.session, config.battery
-    coil_power = line["energy_mJ"] * 1e-3 * s.lines_per_minute / 60.0
+    coil_power = line["coil_pulse_energy_spice_mJ"] * 1e-3 * s.lines_per_minute / 60.0
     average = coil_power / b.converter_efficiency + b.baseline_power
     battery_wh = b.capacity * b.voltage / 3600.0
     per_coil = pulse["energy_dissipated_coil_mJ"] * 1e-3 * s.lines_per_minute / 60.0
@@ -153,7 +176,7 @@ def power_budget_with_runs(config, critical_field=None, library=None, model=None
     library = library or PulseLibrary()
     runs = _group_runs(config, model, library)
     pulse = pulse_figures(config, model, runs[1], runs[max(runs)], critical)
-    line = line_figures(config, runs)
+    line = line_figures(config, runs, Drive.of(config, model))
     session = session_figures(config, model, line, pulse)
     return {"coil": coil_figures(model), "pulse": pulse, "line": line, "session": session,
             "limits": limit_checks(config, pulse, line, session)}, runs

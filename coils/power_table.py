@@ -1,11 +1,19 @@
 """The power budget (``coils.power``) as aligned text: one block per section, then the limits
 with their margins."""
 import math
+import textwrap
 
 SECTIONS = (("coil", "coil"), ("pulse", "one pulse"),
-            ("line", "worst-case line refresh, coil pulses only (every dot flips; `type` adds the "
-                     "chamber's suction and pressure phases)"),
+            ("line", "worst-case line refresh, coil pulses only (every dot flips; `type`'s "
+                     "refresh time adds the chamber's suction and pressure phases, whose energy "
+                     "is not modelled)"),
             ("session", "reading session"))
+
+# what a section's figures mean where two models give one quantity
+NOTES = {"line": ("coil pulse energy twice: SPICE is this budget's (the saturating core, the "
+                  "sagging rail); closed form is what `type` books for each pulse (a linear "
+                  "coil on an ideal rail, coils.model.Drive), lower because the saturating "
+                  "core lets the current rise faster")}
 
 UNITS = ("mT_per_A", "percent", "ohm", "uH", "us", "mg", "mm", "mT", "mJ", "mW", "Wh",
          "ms", "A", "V", "K", "h")
@@ -36,6 +44,9 @@ def format_table(budget):
         for name, value in budget[key].items():
             label, unit = split_key(name)
             lines.append(f"  {label:<34} {format_value(value):>12} {unit}")
+        if key in NOTES:
+            lines += textwrap.wrap(f"({NOTES[key]})", 94, initial_indent="  ",
+                                   subsequent_indent="   ")
     lines.append("limits:")
     for lim in budget["limits"]:
         verdict = "pass" if lim["pass"] else "FAIL"

@@ -22,6 +22,7 @@ import numpy as np
 
 from cell.pulses import Pulse
 from coils.model import slot_period
+from coils.power import pulses_energy
 from dotfe.units import check, unit
 from controller import scheduler
 from controller.plant import sensor_reading
@@ -113,7 +114,7 @@ class Firmware:
         width = slot_model.width
         self.slot_period = self._ticks(slot_period(width, coils.pulse.slot_gap, line.drive))
         self.dot_settle = self._ticks(line.settle_time)
-        self.pulse_energy, copper = line.drive.energy(width)
+        _, copper = line.drive.energy(width)
         # duty limit: a coil's steady rise, energy x rate x R_th, stays under the allowed rise
         self.cool_down = self._ticks(copper * coils.session.thermal_resistance_K_per_W
                                      / coils.limits.max_coil_temperature_rise)
@@ -134,11 +135,10 @@ class Firmware:
             ceiling=min(b.ceiling for b in band))
 
     def energy(self, pulses):
-        """Energy (J) the pulses draw from the rail (a pulse cut by a power loss draws less)."""
-        full = self.slot_model.width
-        cut = [p.width for p in pulses if p.width < full]
-        return (len(pulses) - len(cut)) * self.pulse_energy + sum(
-            self.line.drive.energy(w)[0] for w in cut)
+        """Energy (J) the coil pulses draw from the rail (a pulse cut by a power loss draws
+        less), by the closed-form drive (``coils.power.pulses_energy``, as `power` prints it
+        beside its SPICE figure)."""
+        return pulses_energy(self.line.drive, [p.width for p in pulses])
 
     def _ticks(self, seconds):
         return math.ceil(seconds / self.cfg.tick - 1e-9) * self.cfg.tick

@@ -55,16 +55,17 @@ def scattered_critical_field(cfg, writes):
 
 
 def device_power_budget(cfg, critical_field=None, write_pressure_kPa=None, pulse_library=None,
-                        say=None, cache=None):
+                        say=None, cache=None, model=None):
     """(budget, runs) of the device's coils (``coils.power.power_budget_with_runs``). The
     critical field (T) is ``critical_field`` when given, else the configured dot's for the
     write phases (or for ON->OFF at ``write_pressure_kPa``). ``pulse_library``: where SPICE
     transients are cached (default ~/.cache/braille-sim); ``say(text)`` hears progress; the coil
-    model comes from the device build cache ``cache`` (default: the user's)."""
+    model is ``model`` when given, else from the device build cache ``cache`` (default: the
+    user's)."""
     from coils.drive import PulseLibrary
     from coils.power import power_budget_with_runs
     from controller.build_cache import BuildCache, cached_coil_model
     if critical_field is None:
         critical_field = device_critical_field(cfg, write_pressure_kPa, say)
-    model = cached_coil_model(cache or BuildCache(say=say), cfg)
+    model = model or cached_coil_model(cache or BuildCache(say=say), cfg)
     return power_budget_with_runs(cfg.coils, critical_field, PulseLibrary(pulse_library), model)

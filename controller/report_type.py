@@ -4,11 +4,15 @@ prints: the braille, the refresh plan and the verified outcome of every refresh.
 Importing it is cheap (the display, its scheduler and numba load only when one is built), so
 the command line can read ``STEPPED_UP_TO`` for its help."""
 import time
+from pathlib import Path
 
 from controller.braille import to_unicode
 
 _LISTED = 8          # dots or slots named in full before "and N more"
 STEPPED_UP_TO = 5    # refreshes simulated time-stepped by default; more use the slot model
+ENERGY_NOTE = ("coil-pulse energy by the closed-form drive: a linear coil on an ideal rail; "
+               "the chamber's energy is not modelled; `power` also simulates the saturating "
+               "core and the sagging rail, and prints both for its worst-case refresh")
 
 
 def _listed(items):
@@ -29,7 +33,7 @@ def refresh_summary(result):
         "slot_list": [{"t_ms": round(t * 1e3, 3), "polarity": p, "chamber_kPa": round(dp / 1e3, 3),
                        "dots": [dot_name(d) for d in dots]} for t, p, dots, dp in rec.slots],
         "refresh_time_ms": round(result.refresh_time * 1e3, 3),
-        "energy_mJ": round(result.energy * 1e3, 3),
+        "coil_pulse_energy_closed_form_mJ": round(result.energy * 1e3, 3),
         "peak_current_A": round(result.peak_current, 3),
         "wrong_dots": [dot_name(d) for d in result.wrong],
         "finger_erased_dots": [dot_name(d) for d in result.finger_erased],
@@ -51,8 +55,9 @@ def summary(translation, lines, results, recovery, display, model, wall):
         "all_correct": bool(final_ok and all(r.correct for r in results[1 if recovery else 0:])
                             and not any(r.finger_erased for r in results)),
         "device_time_s": round(device_time, 6),
-        "energy_J": round(sum(r.energy for r in results)
-                          + (recovery.energy if recovery else 0.0), 6),
+        "coil_pulse_energy_closed_form_J": round(sum(r.energy for r in results)
+                                                 + (recovery.energy if recovery else 0.0), 6),
+        "energy_note": ENERGY_NOTE,
         "peak_current_A": round(max((r.peak_current for r in results + [recovery] if r),
                                     default=0.0), 3),
         "simulation_wall_s": round(wall, 4),
@@ -84,8 +89,9 @@ def _refresh_lines(r, full):
         out.append(f"  {r['reading_note']}")
     if r["finger_erased_dots"]:
         out.append(f"  a reading finger presses flat: {_listed(r['finger_erased_dots'])}")
-    out.append(f"  refresh {r['refresh_time_ms']:.1f} ms, energy {r['energy_mJ']:.1f} mJ, "
-               f"peak coil current {r['peak_current_A']:.1f} A")
+    out.append(f"  refresh {r['refresh_time_ms']:.1f} ms, coil-pulse energy "
+               f"{r['coil_pulse_energy_closed_form_mJ']:.1f} mJ, peak coil current "
+               f"{r['peak_current_A']:.1f} A")
     return out
 
 
@@ -102,10 +108,12 @@ def text_report(s, results, display):
                    "changing; it cannot sense them):")
         out += _refresh_lines(s["recovery"], full)
     verdict = "every refresh verified" if s["all_correct"] else "NOT every dot verified"
-    out.append(f"{verdict}: device time {s['device_time_s'] * 1e3:.1f} ms, energy "
-               f"{s['energy_J'] * 1e3:.1f} mJ, peak coil current {s['peak_current_A']:.1f} A; "
+    out.append(f"{verdict}: device time {s['device_time_s'] * 1e3:.1f} ms, coil-pulse energy "
+               f"{s['coil_pulse_energy_closed_form_J'] * 1e3:.1f} mJ, peak coil current "
+               f"{s['peak_current_A']:.1f} A; "
                f"simulated in {s['simulation_wall_s']:.2f} s ({s['speed_ratio'] or 0:.2g}x the "
                "device time; the first refresh of a run includes compiling)")
+    out.append(f"({ENERGY_NOTE})")
     return "\n".join(out)
 
 
@@ -128,12 +136,14 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
               mark_unknown=False):
     """Show ``text`` on a fresh simulated display, line by line (at most ``lines`` display
     lines, panning), and verify every refresh. ``model``: "stepped" (every pulse time-stepped),
-    "slots" (per-dot dynamic thresholds) or "auto" (stepped up to ``STEPPED_UP_TO`` refreshes
-    or with a plot); ``power_loss_ms``: cut the power that far into the first refresh, then
-    power up and recover; ``plot``: a PNG file of the timeline. Returns (summary dict, its
-    text report); ``summary["all_correct"]`` says whether every dot ended where it should.
-    ``cache`` False: build the device afresh and store nothing (``controller.build_cache``);
-    ``mark_unknown``: a placeholder cell for what the table cannot translate, not an error."""
+    "slots" (per-dot dynamic thresholds) or "auto" (stepped up to ``STEPPED_UP_TO``
+    refreshes); ``power_loss_ms``: cut the power that far into the first refresh, then power
+    up and recover; ``plot``: a directory for the timeline PNG (``controller.timeline_plot``:
+    a panel a refresh up to its MAX_PANELS time-stepped ones, else a summary), its path listed
+    in ``summary["plots"]``. Returns (summary dict, its text report);
+    ``summary["all_correct"]`` says whether every dot ended where it should. ``cache`` False:
+    build the device afresh and store nothing (``controller.build_cache``); ``mark_unknown``:
+    a placeholder cell for what the table cannot translate, not an error."""
     from controller.layout import pages
     from controller.translate import UntranslatableError, translate
     try:
@@ -141,11 +151,8 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
                                 on_unknown="mark" if mark_unknown else "raise")
     except UntranslatableError as err:
         raise err.with_hint("--mark-unknown shows a placeholder cell in their place") from None
-    if plot:
-        from controller.timeline_plot import check_plot_path
-        check_plot_path(plot)
-        if model == "slots":
-            raise ValueError("--plot needs the time-stepped model (--model stepped or auto)")
+    if plot and Path(plot).exists() and not Path(plot).is_dir():
+        raise ValueError(f"--plot {plot}: exists and is not a directory")
     display = build_display(config, surface, progress, cache)
     if translation.untranslated and progress:
         progress(f"a placeholder cell stands for the untranslated "
@@ -155,8 +162,7 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
     if len(shown) < len(every) and progress:
         progress(f"showing {len(shown)} of the text's {len(every)} display lines (--lines); "
                  "the rest is not shown")
-    model = model if model != "auto" else (
-        "stepped" if len(shown) <= STEPPED_UP_TO or plot else "slots")
+    model = model if model != "auto" else ("stepped" if len(shown) <= STEPPED_UP_TO else "slots")
     start = time.perf_counter()
     results, recovery = [], None
     for k, cells in enumerate(shown):
@@ -165,9 +171,12 @@ def type_text(text, grade=1, table=None, lines=None, model="auto", power_loss_ms
         if loss is not None:
             recovery = display.power_up(model)
     wall = time.perf_counter() - start
-    if plot:
-        from controller.timeline_plot import plot_timeline
-        plot_timeline(results + ([recovery] if recovery else []), display, plot)
     s = summary(translation, shown, results, recovery, display, model, wall)
+    if plot:
+        from controller.timeline_plot import TIMELINE_FILE, plot_timeline
+        Path(plot).mkdir(parents=True, exist_ok=True)
+        path, _ = plot_timeline(results + ([recovery] if recovery else []), display,
+                                Path(plot) / TIMELINE_FILE)
+        s["plots"] = [str(path)]
     s["display_lines_of_text"] = len(every)
     return s, text_report(s, results, display)

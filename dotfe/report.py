@@ -86,22 +86,141 @@ def _azimuthal_lines(r):
     return lines
 
 
+def _near(xs, ys, value, upto=None):
+    """(x, y) of the path point whose y is nearest ``value`` (up to index ``upto``)."""
+    ys = list(ys[:upto]) if upto else list(ys)
+    k = min(range(len(ys)), key=lambda j: abs(ys[j] - value))
+    return xs[k], ys[k]
+
+
+def _fold_marks(r, step, xs, ys):
+    """(x, y, kind) of each fold of ``step`` ("field" or "indentation") on its traced path:
+    the global fold at the path's peak load, a local one where the path first reaches its
+    load."""
+    if not len(ys):
+        return []
+    peak = max(range(len(ys)), key=lambda j: ys[j])
+    marks = []
+    for f in r.folds:
+        if f["step"] != step:
+            continue
+        if f["kind"] == "global":
+            marks.append((xs[peak], ys[peak], "global"))
+        else:
+            marks.append((*_near(xs, ys, f["load"] * 1e3, peak + 1), f["kind"]))
+    return marks
+
+
+def _with_zero(pressures, values, at_zero):
+    """(dP list, value list) of a sweep with its dP = 0 value in place, sorted by dP; a
+    level that failed (None) is left out."""
+    pts = {p: v for p, v in zip(pressures, values) if v is not None}
+    if at_zero is not None:
+        pts.setdefault(0.0, at_zero)
+    keys = sorted(pts)
+    return keys, [pts[p] for p in keys]
+
+
+def dot_figure_values(r):
+    """What the dot figure draws besides the curves: its panels' titles and axis labels, the
+    folds on the writing and reading paths (x, y, kind), the braille limits, the asymmetric
+    onsets at dP = 0 and, with a sweep, the swept values and their onsets."""
+    lo, hi = HEIGHT_RANGE_MM
+    v = {"panels": ["fabricated mid-surface", "writing: ON to OFF at dP = 0",
+                    "reading at dP = 0"],
+         "xlabel": ["r (mm)", "pole height, mid-surface (mm)", "indenter travel (mm)"],
+         "height_range_mm": (lo, hi), "height_top_mm": r.height_top_mm,
+         "writing_folds": _fold_marks(r, "field", r.field_path_pole_mm, r.field_path_field_mT),
+         "reading_folds": _fold_marks(r, "indentation", r.indentation_travel_mm,
+                                      r.indentation_force_mN),
+         "field_limit_mT": MAX_CRITICAL_FIELD_MT, "force_limit_mN": MIN_BLOCKING_FORCE_MN,
+         "writing_onset_mT": r.critical_field_asymmetric_mT,
+         "reading_onset_mN": r.blocking_force_asymmetric_mN, "sweep": None}
+    if r.field_sweep_pressure_kPa or r.force_sweep_pressure_kPa:
+        onsets = {p: [(o["pressure_kPa"], o["load"]) for o in r.asymmetric_onsets
+                      if o["path"] == p and o["mode"] and o["load"] is not None]
+                  for p in ("writing", "reading")}
+        v["sweep"] = {"field": _with_zero(r.field_sweep_pressure_kPa,
+                                          r.field_sweep_critical_field_mT, r.critical_field_mT),
+                      "force": _with_zero(r.force_sweep_pressure_kPa,
+                                          r.force_sweep_blocking_force_mN, r.blocking_force_mN),
+                      "onsets": onsets, "critical_pressure_kPa": r.critical_pressure_kPa}
+        v["panels"] += ["B_c ON to OFF against dP (sweep)", "blocking force against dP (sweep)"]
+        v["xlabel"] += ["dP (kPa)", "dP (kPa)"]
+    return v
+
+
+def _mark_folds(ax, marks, unit):
+    for x, y, kind in marks:
+        ax.plot(x, y, "o" if kind == "global" else "s", mfc="none", ms=8,
+                color="tab:red" if kind == "global" else "tab:purple",
+                label=f"{'fold (the snap)' if kind == 'global' else 'local fold'} "
+                      f"{y:.1f} {unit}")
+
+
+def _sweep_panels(ax_b, ax_f, v):
+    s = v["sweep"]
+    ax_b.plot(*s["field"], "o-", ms=3, label="axisymmetric fold")
+    ax_f.plot(*s["force"], "o-", ms=3, label="axisymmetric fold")
+    for ax, key in ((ax_b, "writing"), (ax_f, "reading")):
+        if s["onsets"][key]:
+            ax.plot(*zip(*s["onsets"][key]), "x", color="tab:orange", ms=7,
+                    label="first asymmetric onset")
+    ax_b.axhline(v["field_limit_mT"], color="k", ls="--", lw=0.8,
+                 label=f"braille limit {v['field_limit_mT']:g} mT")
+    ax_f.axhline(v["force_limit_mN"], color="k", ls="--", lw=0.8,
+                 label=f"braille limit {v['force_limit_mN']:g} mN")
+    if s["critical_pressure_kPa"]:
+        for sign in (-1, 1):
+            ax_b.axvline(sign * s["critical_pressure_kPa"], color="0.5", lw=0.8)
+        ax_f.axvline(s["critical_pressure_kPa"], color="0.5", lw=0.8,
+                     label=f"P_cr {s['critical_pressure_kPa']:.1f} kPa (pressure alone snaps)")
+    ax_b.set(ylabel="B_c (mT)")
+    ax_f.set(ylabel="blocking force F (mN)")
+
+
 def plot_dot(r, directory):
+    """Write dot.png into ``directory``: the profile, the writing and reading paths with their
+    folds and the braille limits, and with a sweep B_c and F against dP; returns (path, the
+    values drawn, ``dot_figure_values``)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
-    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
-    ax[0].plot(r.profile_r_mm, r.profile_z_mm)
-    ax[0].set(xlabel="r (mm)", ylabel="z (mm)", title="fabricated mid-surface", aspect="equal")
-    ax[1].plot(r.field_path_pole_mm, r.field_path_field_mT)
-    ax[1].set(xlabel="pole deflection (mm)", ylabel="|B| (mT)", title="writing: ON to OFF")
-    ax[2].plot(r.indentation_travel_mm, r.indentation_force_mN)
-    ax[2].set(xlabel="indenter travel (mm)", ylabel="force (mN)", title="reading")
+    v = dot_figure_values(r)
+    fig, ax = plt.subplots(1, len(v["panels"]), figsize=(4.4 * len(v["panels"]), 4.2))
+    lo, hi = v["height_range_mm"]
+    ax[0].plot(r.profile_r_mm, r.profile_z_mm, label="mid-surface")
+    rise = "" if v["height_top_mm"] is None else f"; this dot's {v['height_top_mm']:.3f} mm"
+    ax[0].axhspan(lo, hi, color="tab:green", alpha=0.12,
+                  label=f"braille height {lo:g}-{hi:g} mm (the top face's pole rise{rise})")
+    ax[0].set(ylabel="z (mm)", aspect="equal")
+    ax[1].plot(r.field_path_pole_mm, r.field_path_field_mT, label="traced path")
+    _mark_folds(ax[1], v["writing_folds"], "mT")
+    ax[1].axhline(v["field_limit_mT"], color="k", ls="--", lw=0.8,
+                  label=f"braille limit {v['field_limit_mT']:g} mT")
+    if v["writing_onset_mT"] is not None:
+        ax[1].axhline(v["writing_onset_mT"], color="tab:orange", ls=":",
+                      label=f"asymmetric onset {v['writing_onset_mT']:.1f} mT")
+    ax[1].set(ylabel="|B| (mT)")
+    ax[1].invert_xaxis()                      # the pole falls from ON towards the clamp plane
+    ax[2].plot(r.indentation_travel_mm, r.indentation_force_mN, label="traced path")
+    _mark_folds(ax[2], v["reading_folds"], "mN")
+    ax[2].axhline(v["force_limit_mN"], color="k", ls="--", lw=0.8,
+                  label=f"braille limit {v['force_limit_mN']:g} mN")
+    if v["reading_onset_mN"] is not None:
+        ax[2].axhline(v["reading_onset_mN"], color="tab:orange", ls=":",
+                      label=f"asymmetric onset {v['reading_onset_mN']:.1f} mN")
+    ax[2].set(ylabel="force (mN)")
+    if v["sweep"]:
+        _sweep_panels(ax[3], ax[4], v)
+    for a, title, xlabel in zip(ax, v["panels"], v["xlabel"]):
+        a.set(title=title, xlabel=xlabel)
+        a.legend(fontsize=6)
     fig.suptitle(f"t = {r.thickness_mm:g} mm, lambda = {r.prestretch:g}, D = {r.diameter_mm:g} mm")
     fig.tight_layout()
     path = out / "dot.png"
     fig.savefig(path, dpi=120)
     plt.close(fig)
-    return path
+    return path, v

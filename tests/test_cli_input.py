@@ -112,7 +112,7 @@ def _reached(*args, **kwargs):
     (["dot", "--plot", "{file}"], ("dotfe", "characterize")),
     (["margins", "--plot", "{file}"], ("controller.margins", "device_line_margins")),
     (["power", "--pulse-library", "{file}"], ("controller.power", "device_power_budget")),
-    (["type", "abc", "--plot", "{missing}/t.png"], ("controller.report_type", "type_text")),
+    (["type", "abc", "--plot", "{file}"], ("controller.report_type", "type_text")),
     (["design", "--plot", "{file}"], ("cell.design_space", "design_space")),
 ])
 def test_an_unwritable_output_is_found_before_the_work(argv, target, tmp_path, monkeypatch,

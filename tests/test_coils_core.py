@@ -112,3 +112,48 @@ def test_an_air_coil_has_a_straight_field_curve():
     assert field[-1] == pytest.approx(0.025 * currents[-1])
     assert equivalent_current((currents, field / 0.025), [-3.0, 2.0, 2 * currents[-1]]) == \
         pytest.approx([-3.0, 2.0, 2 * currents[-1]])
+
+
+@pytest.fixture(scope="module")
+def core_problem():
+    from coils.core_fe import CoreProblem
+    return CoreProblem(with_core())
+
+
+def test_the_condensed_newton_step_is_the_full_tangents(core_problem):
+    """``_CondensedTangent`` eliminates the linear region once and factorizes only the iron's
+    Schur complement: block elimination is exact, so its step equals a direct solve of the
+    whole tangent (air and iron assembled together) to rounding (1e-9 relative; measured
+    ~1e-12), at a state deep in the knee (3 A from a 1 A potential, the iron part saturated)."""
+    from scipy.sparse.linalg import splu
+    from coils.core_fe import _CondensedTangent, _newton
+    p = core_problem
+    a = _newton(p, 1.0, p.basis.zeros(), 1e-8, 30) * 3.0
+    state = p.iron_state(a)
+    res = p.residual(a, 3.0, state)
+    condensed = _CondensedTangent(p).solve(p.iron_tangent(state), res)
+    k = (p.air_stiffness + p.iron_tangent(state)).tocsr()[p.free][:, p.free].tocsc()
+    direct = np.zeros(p.basis.N)
+    direct[p.free] = splu(k).solve(res[p.free])
+    assert state[2].max() > 3 * state[2].min()    # the iron's reluctivity spans its knee
+    assert np.linalg.norm(condensed - direct) < 1e-9 * np.linalg.norm(direct)
+
+
+def test_tensor_probes_are_scikit_fems(core_problem):
+    """Point evaluation by the grid lookup (``coils.core_mesh.TensorProbes``) equals
+    scikit-fem's ``Basis.probes`` (1e-12 of the largest value), at random points and at
+    points on the grid's lines and nodes, where two elements hold the point."""
+    from coils.core_mesh import TensorProbes
+    basis = core_problem.basis
+    probes = TensorProbes(basis)
+    rng = np.random.default_rng(3)
+    r_lines, z_lines = probes.r[5:40:7], probes.z[50:60]
+    points = np.hstack([
+        np.vstack([rng.uniform(0, 4e-3, 60), rng.uniform(-4e-3, 2e-3, 60)]),
+        np.vstack([np.repeat(r_lines, 2), rng.uniform(-1e-3, 1e-3, 2 * len(r_lines))]),
+        np.vstack([rng.uniform(1e-4, 2e-3, len(z_lines)), z_lines]),
+        np.vstack([r_lines[:5], z_lines[:5]])])
+    values = rng.standard_normal(basis.N)
+    ours = probes.matrix(points) @ values
+    theirs = basis.probes(points) @ values
+    assert np.max(np.abs(ours - theirs)) < 1e-12 * np.max(np.abs(theirs))

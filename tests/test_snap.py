@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cell.snap import SnapModel, complete_path, run_from_rest
+from cell.snap import SnapModel, complete_path, outcome_from_rest, run_from_rest
 
 DENSITY = 2400.0
 
@@ -102,3 +102,30 @@ def test_run_from_rest_starts_at_rest_and_mirrors_between_the_wells(model):
     h_off, _, off_after = run_from_rest(damped, -pulse, -beta_p, [False], dt)
     assert np.max(np.abs(h_off - (2.0 - h_on))) < 1e-9
     assert not on_after[0] and off_after[0]
+
+
+@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.4])
+@pytest.mark.parametrize("on", [True, False])
+def test_the_early_decided_outcome_is_the_full_runs(model, zeta, on):
+    """``outcome_from_rest`` stops each dot once the energy argument decides its side; the
+    slot model's bisections rely on it giving exactly ``run_from_rest``'s final states.
+    Checked on 400 pulses around the dynamic threshold (0.5-2.5 B_c, 1 to 6 natural periods
+    long, under a pressure drive of -0.3 to 0.3), where the dots that barely snap or barely
+    fail and ring in the well are the hardest to decide: every outcome equal."""
+    n = 400
+    rng = np.random.default_rng(7)
+    many = SnapModel(np.repeat(model.path_x, n, axis=0), np.repeat(model.path_b, n, axis=0),
+                     np.repeat(model.omega, n), np.full(n, zeta))
+    dt = many.time_step()
+    period = 2 * np.pi / model.omega[0]
+    t = np.arange(int(18 * period / dt)) * dt
+    amplitude = np.linspace(0.5, 2.5, n)
+    width = rng.uniform(1.0, 6.0, n) * period
+    toward = 1.0 if on else -1.0
+    beta_field = toward * np.where(t[:, None] < width[None, :], amplitude[None, :], 0.0)
+    beta_p = toward * rng.uniform(-0.3, 0.3, n)
+    state = np.full(n, on)
+    _, _, full = run_from_rest(many, beta_field, beta_p, state, dt)
+    early = outcome_from_rest(many, beta_field, beta_p, state, dt)
+    assert 0 < np.count_nonzero(full != on) < n        # the scan spans the threshold
+    assert np.array_equal(early, full)

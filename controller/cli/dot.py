@@ -1,5 +1,6 @@
 """``braille-sim dot``: characterize one dot by finite elements."""
 import json
+import sys
 
 from controller.cli.common import add_config, number, output_dir, output_file, positive_float, say
 from dotfe.design import DotDesign
@@ -71,7 +72,9 @@ def run(args):
                           progress=None if args.json else say)
     if args.save:
         result.save(args.save)
+        print(f"wrote {args.save}", file=sys.stderr)
     if args.plot:
-        plot_dot(result, args.plot)
+        path, _ = plot_dot(result, args.plot)
+        print(f"wrote {path}", file=sys.stderr)
     print(json.dumps(dot_summary_json(result)) if args.json else dot_report(result))
     return 0 if result.converged else 1

@@ -1,5 +1,6 @@
 """``braille-sim power``: the power budget of the configured coils, as a table or JSON."""
 import json
+import sys
 
 from controller.cli.common import add_config, add_no_cache, number, output_dir, positive_float, say
 
@@ -30,7 +31,7 @@ def run(args):
     """Print the budget; 0 when every limit passes, 1 otherwise."""
     from pathlib import Path
     from coils.power_table import format_table
-    from controller.build_cache import BuildCache
+    from controller.build_cache import BuildCache, cached_coil_model
     from controller.config import load_config
     from controller.power import device_power_budget
     cfg = load_config(args.config)
@@ -43,16 +44,17 @@ def run(args):
             raise ValueError(f"--critical-field-mT: must be positive, got "
                              f"{args.critical_field_mT!r}")
         critical = args.critical_field_mT * 1e-3
+    model = cached_coil_model(BuildCache(say=say, enabled=not args.no_cache), cfg)
     budget, runs = device_power_budget(cfg, critical, args.write_pressure_kPa,
-                                       args.pulse_library, say,
-                                       BuildCache(say=say, enabled=not args.no_cache))
+                                       args.pulse_library, say, model=model)
     if args.plot:
         from coils.plots import write_pulse_plots
-        budget["plots"] = [str(p) for p in write_pulse_plots(Path(args.plot), budget, runs)]
+        paths, _ = write_pulse_plots(Path(args.plot), budget, runs, model.own_field)
+        budget["plots"] = [str(p) for p in paths]
+    for path in budget.get("plots", []):
+        print(f"wrote {path}", file=sys.stderr)
     if args.json:
         print(json.dumps(budget, indent=2, sort_keys=False))
     else:
         print(format_table(budget))
-        for path in budget.get("plots", []):
-            print(f"wrote {path}")
     return 0 if all(lim["pass"] for lim in budget["limits"]) else 1

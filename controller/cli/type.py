@@ -6,7 +6,7 @@ import sys
 import unicodedata
 from pathlib import Path
 
-from controller.cli.common import add_config, add_no_cache, number, output_file, say
+from controller.cli.common import add_config, add_no_cache, number, output_dir, say
 from controller.report_type import STEPPED_UP_TO
 
 
@@ -31,8 +31,9 @@ def register(sub):
     add_config(p)
     add_no_cache(p)
     p.add_argument("--surface", metavar="FILE", help="response surface (default: the shipped one)")
-    p.add_argument("--plot", metavar="FILE", help="write the timeline (chamber pressure, coil "
-                   "currents, dot states) as PNG")
+    p.add_argument("--plot", metavar="DIR", help="write the timeline PNG into DIR (up to 6 "
+                   "time-stepped refreshes: chamber pressure, coil currents and dot states, a "
+                   "panel each; more: one bar a refresh)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run)
     return p
@@ -86,17 +87,17 @@ def run(args):
     if args.lines is not None and args.lines < 1:
         raise ValueError(f"--lines must be at least 1, got {args.lines}")
     if args.plot:
-        output_file("--plot", args.plot)       # before the simulation, not after
+        output_dir("--plot", args.plot)        # before the simulation, not after
     summary, report = type_text(_text(args), grade=args.grade or 1, table=args.table,
                                 lines=args.lines, model=args.model,
                                 power_loss_ms=args.power_loss_ms, config=args.config,
                                 surface=args.surface, plot=args.plot,
                                 progress=say, cache=not args.no_cache,
                                 mark_unknown=args.mark_unknown)
+    for path in summary.get("plots", []):
+        print(f"wrote {path}", file=sys.stderr)
     if args.json:
         print(json.dumps(summary, ensure_ascii=False))
     else:
         print(report)
-        if args.plot:
-            print(f"timeline written to {args.plot}")
     return 0 if summary["all_correct"] else 1
