@@ -1,9 +1,10 @@
-"""Wall time of the commands a user runs, cold (an empty device build cache) and warm (the
-same device built before), each in a fresh process as a user would start it.
+"""Wall time of the commands a user runs, each in a fresh process as a user would start it:
+first (a fresh install: empty device build cache, numba cache and SPICE pulse library), cold
+(an empty device build cache; numba's compiled code and the pulse library kept) and warm (the
+same device built before).
     .venv/bin/python benchmarks/bench_commands.py [--repeat 2]
-Prints one row per command: cold and warm seconds (best of --repeat for warm), and the machine.
-The SPICE pulse library (``power``'s transients) is left as it is: its first fill is a
-separate, one-off cost (``coils.drive``), stated in the README.
+Prints one row per command: first, cold and warm seconds (best of --repeat for warm), and the
+machine.
 """
 import argparse
 import os
@@ -32,13 +33,18 @@ def main():
     args = parser.parse_args()
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python "
           f"{platform.python_version()}; OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS')}")
-    print(f"{'command':<28} {'cold s':>8} {'warm s':>8}")
+    print(f"{'command':<28} {'first s':>8} {'cold s':>8} {'warm s':>8}")
     for argv in COMMANDS:
+        with tempfile.TemporaryDirectory() as fresh:       # first: nothing built or compiled
+            first = wall(argv, dict(os.environ, BRAILLE_SIM_CACHE=f"{fresh}/devices",
+                                    NUMBA_CACHE_DIR=f"{fresh}/numba",
+                                    BRAILLE_SIM_PULSE_LIBRARY=f"{fresh}/pulses"))
         with tempfile.TemporaryDirectory() as cache:      # cold: each command on its own
             env = dict(os.environ, BRAILLE_SIM_CACHE=cache)
             cold = wall(argv, env)
             warm = min(wall(argv, env) for _ in range(args.repeat))
-        print(f"{'braille-sim ' + ' '.join(argv):<28} {cold:8.2f} {warm:8.2f}", flush=True)
+        print(f"{'braille-sim ' + ' '.join(argv):<28} {first:8.2f} {cold:8.2f} {warm:8.2f}",
+              flush=True)
 
 if __name__ == "__main__":
     main()

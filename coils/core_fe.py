@@ -268,15 +268,18 @@ def own_field_curve(config, currents, tol=1e-8, max_newton=30):
 
 
 def chord_and_field_curve(config, currents, tol=1e-8, max_newton=30):
-    """(the ``CoreSolution`` at 1 A, ``own_field_curve`` at ``currents``) from one
-    continuation, 1 A taking its place among the currents: one mesh and one condensation
-    for the coil model's chord (its field maps and inductance) and its saturation."""
+    """(the ``CoreSolution`` at 1 A, ``own_field_curve`` at ``currents``, the flux linkage
+    (Wb-turns, ``flux_linkage_curve``) at ``currents``) from one continuation, 1 A taking its
+    place among the currents: one mesh and one condensation for the coil model's chord (its
+    field maps and inductance), its field's saturation and its flux linkage's."""
     currents = np.asarray(currents, float)
     along = np.union1d(currents, [1.0])
-    chord, curve = None, {}
+    chord, field, linkage = None, {}, {}
     for s in solutions_along(config, along, tol, max_newton):
         if s.current == 1.0:
             chord = s
         if s.current in currents:
-            curve[s.current] = own_effective_field(config, s)
-    return chord, np.array([curve[c] for c in currents])
+            field[s.current] = own_effective_field(config, s)
+            linkage[s.current] = s.inductance * s.current
+    return (chord, np.array([field[c] for c in currents]),
+            np.array([linkage[c] for c in currents]))

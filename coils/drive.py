@@ -22,12 +22,12 @@ from pathlib import Path
 import numpy as np
 
 from coils import spice
-from coils.model import FLUX_GRADING, FLUX_HEADROOM, graded_currents
+from coils.model import FIELD_CURVE_POINTS, FLUX_GRADING, FLUX_HEADROOM, graded_currents
 
 LIBRARY_FORMAT = 1        # bump when the circuit or the stored arrays change meaning
 PULSE_START = 5e-6        # s: gates stay off this long so the rail starts settled
 FLUX_TABLE_FORMAT = 1     # bump when the flux-linkage table changes meaning
-FLUX_POINTS = 10          # FE solves per flux-linkage table (about 12 s each)
+FLUX_POINTS = FIELD_CURVE_POINTS   # the coil model's table: the same FE solves, the same psi(i)
 FLUX_FAR = 10.0           # one more point this many times further on the last segment's
                           # slope, so ngspice never extrapolates the table
 

@@ -10,6 +10,11 @@ from coils.effective import crosstalk_matrix, neighbour_summary
 from coils.field import AirCoreCoil
 from coils.geometry import coil_properties
 from coils.inductance import air_core_inductance
+from coils.saturating_pulse import pulse_current, pulse_pieces
+
+
+def _floats(values):
+    return tuple(float(v) for v in values)
 
 
 @dataclass(frozen=True)
@@ -29,6 +34,7 @@ class CoilModel:
     core: bool
     field_curve_current: np.ndarray    # A, from 0, increasing
     field_curve_field: np.ndarray      # T: the own dot's effective field at those currents
+    field_curve_linkage: np.ndarray    # Wb-turns: the coil's flux linkage at those currents
 
     @property
     def time_constant(self):
@@ -44,6 +50,12 @@ class CoilModel:
     def own_field(self, current):
         """Effective field (T) at the own dot at ``current`` (A), saturating core included."""
         return self.own_field_per_ampere * equivalent_current(self.saturation, current)
+
+    @property
+    def flux_linkage(self):
+        """(currents A, flux linkage Wb-turns): the saturating core's psi(i) (``Drive``'s
+        current follows it), or the air coil's L i."""
+        return self.field_curve_current, self.field_curve_linkage
 
 
 def equivalent_current(saturation, current):
@@ -62,19 +74,23 @@ class Drive:
     switches'), inductance, diode drop. An H-bridge puts the rail across the coil for the pulse
     width (I rises as V/R (1 - exp(-t/tau)), tau = L/R), then the body diodes return it to the
     rail (L dI/dt = -(V + 2 V_d) - R I until I = 0): ``coils.drive``'s circuit without its rail
-    droop."""
+    droop. A cored coil's current follows its saturating flux linkage instead (``linkage``,
+    the table ngspice gets too: ``coils.saturating_pulse``), so it rises faster as the core
+    saturates; ``inductance`` is then the 1 A chord, for reports."""
     voltage: float
     resistance: float
     inductance: float
     diode_drop: float
     saturation: tuple = None   # CoilModel.saturation; None: a field linear in the current
+    linkage: tuple = None      # CoilModel.flux_linkage of a cored coil; None: L constant
 
     @classmethod
     def of(cls, config, model):
         """The drive of a ``CoilSystemConfig``'s coils (``model``: their ``CoilModel``)."""
         bridge = config.bridge
         return cls(config.supply.voltage, model.resistance + 2 * bridge.on_resistance,
-                   model.inductance, bridge.diode_forward_voltage, model.saturation)
+                   model.inductance, bridge.diode_forward_voltage, model.saturation,
+                   model.flux_linkage if model.core else None)
 
     def field_current(self, current):
         """The chord-equivalent current of ``current`` (A): what multiplies the crosstalk
@@ -92,7 +108,11 @@ class Drive:
         return self.inductance / self.resistance
 
     def current(self, t, width):
-        """I(t) (A) of a pulse starting at t = 0, polarity +1."""
+        """I(t) (A) of a pulse starting at t = 0, polarity +1 (through the saturating flux
+        linkage where there is one: ``coils.saturating_pulse``)."""
+        if self.linkage is not None:
+            return pulse_current(t, self.voltage, self.resistance, self.diode_drop,
+                                 *self.linkage, width)
         t = np.asarray(t, float)
         i_inf = self.voltage / self.resistance
         rise = i_inf * (1.0 - np.exp(-np.clip(t, 0, width) / self.tau))
@@ -113,6 +133,10 @@ class Drive:
 
     def decay_time(self, width):
         """Time (s) the current takes to fall to 0 after a pulse of ``width`` (s) ends."""
+        if self.linkage is not None:
+            return pulse_pieces(float(self.voltage), float(self.resistance),
+                                float(self.diode_drop), *map(_floats, self.linkage),
+                                float(width))[2]
         i_end = self.voltage / self.resistance * (1.0 - np.exp(-width / self.tau))
         back = (self.voltage + 2 * self.diode_drop) / self.resistance
         return self.tau * np.log((i_end + back) / back)
@@ -137,19 +161,21 @@ def _core_fe():
 
 
 def coil_field_model(config, curve_currents=()):
-    """(field function for the own dot, cheaper one for the neighbours, inductance H, the own
-    dot's effective field T at each of ``curve_currents`` A, or None for an air coil)."""
+    """(field function for the own dot, cheaper one for the neighbours, inductance H, and for
+    a core (the own dot's effective field T, the flux linkage Wb-turns) at each of
+    ``curve_currents`` A, or None for an air coil)."""
     g = config.coil
     n = coil_properties(g).turns
     if config.core.enabled:
-        chord, curve = _core_fe().chord_and_field_curve(config, curve_currents)
-        return chord.field_per_ampere, chord.field_per_ampere, chord.inductance, curve
+        chord, field, linkage = _core_fe().chord_and_field_curve(config, curve_currents)
+        return chord.field_per_ampere, chord.field_per_ampere, chord.inductance, (field,
+                                                                                 linkage)
     coil = AirCoreCoil.from_geometry(g, n)
     inductance = air_core_inductance(g.inner_radius, g.outer_radius, g.length, n)
     return coil.field, coil.coarse().field, inductance, None
 
 
-FIELD_CURVE_POINTS = 8     # FE solves of the saturating core's field at the own dot
+FIELD_CURVE_POINTS = 10    # FE solves of the saturating core's field and flux linkage
 FLUX_HEADROOM = 1.25       # the core's tables reach this times V_supply / R_coil
 FLUX_GRADING = 1.5         # currents (k / n)^1.5: denser at low current, where the knee is
 
@@ -177,15 +203,18 @@ def coil_model(config):
     """The ``CoilModel`` of a ``CoilSystemConfig``."""
     props = coil_properties(config.coil)
     currents = graded_currents(config, props.resistance, FIELD_CURVE_POINTS)[1:]
-    own, far, inductance, core_field = coil_field_model(config, currents)
+    own, far, inductance, core_curves = coil_field_model(config, currents)
     matrix = crosstalk_matrix(own, config.layout, config.coil.gap_to_dot, far_field=far)
     summary = neighbour_summary(matrix, config.layout)
     distance, neighbour = summary["neighbours"][0]
+    core_field, core_linkage = core_curves if core_curves else (None, None)
     curve = own_field_curve(config, props.resistance, summary["own_T_per_A"], core_field)
+    linkage = np.r_[0.0, core_linkage] if core_curves else inductance * curve[0]
     return CoilModel(turns=props.turns, resistance=props.resistance, inductance=inductance,
                      wheeler_inductance=props.wheeler_inductance,
                      copper_mass=props.copper_mass, heat_capacity=props.heat_capacity,
                      own_field_per_ampere=summary["own_T_per_A"],
                      neighbour_field_per_ampere=neighbour, neighbour_distance=distance,
                      crosstalk=matrix, core=config.core.enabled,
-                     field_curve_current=curve[0], field_curve_field=curve[1])
+                     field_curve_current=curve[0], field_curve_field=curve[1],
+                     field_curve_linkage=linkage)

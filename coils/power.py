@@ -74,8 +74,8 @@ def pulse_figures(config, model, run, group_run, critical_field):
 
 def pulses_energy(drive, widths):
     """Energy (J) a refresh's coil pulses of ``widths`` (s) draw by the closed-form drive
-    (``coils.model.Drive``: a linear coil on an ideal rail): the one booking of `type`'s
-    firmware and of the closed-form line figure here."""
+    (``coils.model.Drive``: the same coil, saturating core included, on an ideal rail): the
+    one booking of `type`'s firmware and of the closed-form line figure here."""
     energy = {}
     for w in widths:
         if w not in energy:
@@ -108,7 +108,7 @@ def line_figures(config, runs, drive):
             * 1e3,
             "coil_pulse_energy_spice_mJ": energy * 1e3,
             "coil_pulse_energy_closed_form_mJ": closed * 1e3,
-            "closed_form_below_spice_percent": 100 * (1 - closed / energy),
+            "spice_below_closed_form_percent": 100 * (1 - energy / closed),
             "peak_supply_current_A": float(np.max(-waveforms["i_vsupply"])),
             "peak_rail_current_A": float(sum(shared.peak_current)),
             "rail_droop_V": shared.rail_droop, "single_coil_rail_droop_V": single.rail_droop,

@@ -11,9 +11,9 @@ SECTIONS = (("coil", "coil"), ("pulse", "one pulse"),
 
 # what a section's figures mean where two models give one quantity
 NOTES = {"line": ("coil pulse energy twice: SPICE is this budget's (the saturating core, the "
-                  "sagging rail); closed form is what `type` books for each pulse (a linear "
-                  "coil on an ideal rail, coils.model.Drive), lower because the saturating "
-                  "core lets the current rise faster")}
+                  "sagging rail); closed form is what `type` books for each pulse (the same "
+                  "saturating coil on an ideal rail, coils.model.Drive), above SPICE by the "
+                  "current's sag under the rail's droop")}
 
 UNITS = ("mT_per_A", "percent", "ohm", "uH", "us", "mg", "mm", "mT", "mJ", "mW", "Wh",
          "ms", "A", "V", "K", "h")

@@ -10,9 +10,9 @@ from controller.braille import to_unicode
 
 _LISTED = 8          # dots or slots named in full before "and N more"
 STEPPED_UP_TO = 5    # refreshes simulated time-stepped by default; more use the slot model
-ENERGY_NOTE = ("coil-pulse energy by the closed-form drive: a linear coil on an ideal rail; "
-               "the chamber's energy is not modelled; `power` also simulates the saturating "
-               "core and the sagging rail, and prints both for its worst-case refresh")
+ENERGY_NOTE = ("coil-pulse energy by the closed-form drive: the saturating coil on an ideal "
+               "rail; the chamber's energy is not modelled; `power` also simulates the "
+               "sagging rail, and prints both for its worst-case refresh")
 
 
 def _listed(items):

@@ -157,7 +157,8 @@ def test_a_coil_model_round_trips_through_plain_arrays():
         "neighbour_field_per_ampere": np.array(-0.01), "neighbour_distance": np.array(2.5e-3),
         "crosstalk": np.eye(3), "core": np.array(True),
         "field_curve_current": np.array([0.0, 1.0, 4.0]),
-        "field_curve_field": np.array([0.0, 0.09, 0.2])})
+        "field_curve_field": np.array([0.0, 0.09, 0.2]),
+        "field_curve_linkage": np.array([0.0, 2e-6, 5e-6])})
     back = dataclass_from_arrays(CoilModel, dataclass_arrays(coils))
     assert type(back.turns) is int and type(back.core) is bool and back.turns == 7
     assert np.array_equal(back.crosstalk, np.eye(3)) and back.resistance == 1.5

@@ -1,4 +1,5 @@
 """One quantity, one definition: what two commands report of the same thing agrees."""
+import numpy as np
 import pytest
 
 from coils import spice
@@ -63,9 +64,8 @@ def test_spice_and_the_closed_form_agree_where_the_closed_form_holds(tmp_path):
     0.1 mOhm ESR, 0.1 F) the two energies of one pulse agree to 0.5 % (measured 0.02 %;
     what is left is the MOSFETs' switching and the diodes' curve). On the shipped rail, 4 coils
     at once, SPICE draws less than the closed form by the current's sag under the rail's droop
-    (energy = V x charge: measured 3.2 % against a 3.4 % sag; within 1 point). So the 13.6 % by
-    which the shipped cored coil's SPICE figure exceeds the closed form is the saturating core
-    (its current rises faster than the linear coil's), not the booking."""
+    (energy = V x charge: measured 3.2 % against a 3.4 % sag; within 1 point). The shipped
+    cored coil: ``test_the_saturating_drive_is_spice_on_an_ideal_rail``."""
     import dataclasses as dc
     from coils.drive import PulseLibrary, simulate
     from coils.model import Drive, coil_model
@@ -84,3 +84,28 @@ def test_spice_and_the_closed_form_agree_where_the_closed_form_holds(tmp_path):
     line = power_budget(air, critical_field=0.05, library=library, model=model)["line"]
     deficit = 1 - line["coil_pulse_energy_spice_mJ"] / line["coil_pulse_energy_closed_form_mJ"]
     assert 0 < deficit == pytest.approx(line["field_sag_percent"] / 100, abs=0.01)
+
+
+@pytest.mark.slow
+@pytest.mark.needs_library("ngspice", spice.ngspice_missing_reason())   # tests/conftest.py
+def test_the_saturating_drive_is_spice_on_an_ideal_rail(tmp_path):
+    """The closed-form drive of the shipped cored coil follows the core's flux linkage psi(i)
+    (``coils.saturating_pulse``), the table ngspice's flux-state element gets: the two differ
+    by the rail alone. So the worst-case refresh's SPICE energy is below the closed form's by
+    the current's sag (within 1.5 points: the sag is read at the held current, the energy
+    integrates the whole pulse), and one pulse's current 50 us in, on the rise where the
+    core saturates, agrees within 3 % (a linear coil of the 1 A chord is 30 % low there)."""
+    from coils.drive import PulseLibrary, simulate
+    from coils.model import Drive, coil_model
+    from coils.power import power_budget
+    from controller.config import load_config
+    coils = load_config().coils
+    library = PulseLibrary(tmp_path)
+    model = coil_model(coils)
+    line = power_budget(coils, library=library, model=model)["line"]
+    deficit = line["spice_below_closed_form_percent"]
+    assert 0 < deficit == pytest.approx(line["field_sag_percent"], abs=1.5)
+    spec, waveforms, _ = simulate(coils, model.resistance, model.inductance, library=library)
+    t = waveforms["time"] - spec["coils"][0]["delay"]
+    at = np.interp(50e-6, t, np.abs(waveforms["i_vcoil0"]))
+    assert Drive.of(coils, model).current(50e-6, coils.pulse.width) == pytest.approx(at, rel=0.03)
