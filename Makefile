@@ -8,7 +8,7 @@ VENV   ?= .venv
 PYTHON ?= python3
 PY      = $(VENV)/bin/python
 
-.PHONY: run test test-fast bench sysdeps serve write
+.PHONY: run test test-fast test-long bench sysdeps serve write
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,7 +28,11 @@ run: $(VENV)/.installed sysdeps
 
 # the whole suite, slow validation included (a few minutes on 2 cores): what CI runs
 test: $(VENV)/.installed sysdeps
-	$(PY) -m pytest -q -rs -m "slow or not slow"
+	$(PY) -m pytest -q -rs -m "(slow or not slow) and not long"
+
+# the production 3-D meshes (issue 16's validation; minutes each, not in CI)
+test-long: $(VENV)/.installed sysdeps
+	$(PY) -m pytest -q -rs -m long
 
 # the fast tests only, for the edit-test loop
 test-fast: $(VENV)/.installed sysdeps

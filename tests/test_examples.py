@@ -46,3 +46,15 @@ def test_wrinkling_phase_diagram_quick():
     results, ours = _load("wrinkling_phase_diagram").main(quick=True)
     assert [w for w, _, _ in results.values()] == [False, True]
     assert 30 < ours < 45
+
+
+@pytest.mark.slow
+def test_dot_3d_quick_snaps_both_remanences():
+    """examples/dot_3d.py on its quick meshes: the 3-D height within 5 % of the axisymmetric
+    one, and with either remanence the tilted field takes the dot over to the dimple below the
+    axisymmetric fold (the 3-D path may only lose stability earlier: it has every mode the
+    axisymmetric one has, and more)."""
+    out = _load("dot_3d").main(quick=True, tilts=(1.0,))
+    assert out["h_mid_mm"] == pytest.approx(out["axisymmetric_h_mid_mm"], rel=0.05)
+    for b in (out["critical_field_mT"][1.0], out["quadrant_critical_field_mT"]):
+        assert 0 < b < out["axisymmetric_fold_mT"]

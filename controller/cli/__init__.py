@@ -1,4 +1,4 @@
-"""The ``braille-sim`` command: one module per subcommand (``dot``, ``power``, ``surface``,
+"""The ``braille-sim`` command: one module per subcommand (``dot``, ``dot3d``, ``power``, ``surface``,
 ``design``, ``margins``, ``translate``, ``type``, ``cache``, ``serve``), each with
 ``register(subparsers)`` and ``run(args)``. A subcommand parses its arguments, calls one library
 function and prints; its heavy imports happen in ``run``, so building the parser (``--help``,
@@ -9,7 +9,7 @@ import difflib
 import importlib
 import sys
 
-SUBCOMMANDS = ("dot", "power", "surface", "design", "margins", "translate", "type", "cache", "serve")
+SUBCOMMANDS = ("dot", "dot3d", "power", "surface", "design", "margins", "translate", "type", "cache", "serve")
 
 
 class Parser(argparse.ArgumentParser):
