@@ -1,53 +1,153 @@
-"""Time one full dot characterization and its pressure sweeps at the production mesh.
+"""Time one full dot characterization step by step at the production mesh, with its counts.
 
-Prints the time of each step and the mesh used; run on one core:
-    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bench_dot.py [--sweep-levels 10]
+Prints, for each step (fabrication, P_cr, B_c both ways, F, the Fourier checks), the time, the
+Newton iterations, the tangent assemblies, the factorizations of the free-dof tangent and the
+eigen-solves; then optional pressure sweeps. Step times are CPU times of this one-threaded
+process (the machine is shared: wall times vary with its load; the wall total is printed too).
+Run on one core:
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bench_dot.py [--thickness-mm 0.2]
+        [--prestretch 0.15] [--modes 8] [--surface-record] [--sweep-levels 0]
+The counts come from wrapping the solver's entry points here, so the library carries no
+instrumentation; a factorization is one Cholesky or LU of a free-dof tangent, those inside an
+eigen-solve not included.
 """
 import argparse
 import os
 import platform
 import time
+from collections import Counter
+from contextlib import contextmanager
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
+import scipy.sparse.linalg as spla  # noqa: E402
+
+import dotfe.continuation as continuation  # noqa: E402
 from controller.config import load_config  # noqa: E402
 from dotfe import characterize  # noqa: E402
+from dotfe.asymmetric import on_state_frequencies, path_stability  # noqa: E402
+from dotfe.azimuthal import FourierModes  # noqa: E402
+from dotfe.design import DotDesign  # noqa: E402
+from dotfe.dynamics import natural_frequency  # noqa: E402
 from dotfe.fabrication import fabricate  # noqa: E402
 from dotfe.loading import critical_load, pressurize  # noqa: E402
+from dotfe.model import DotModel  # noqa: E402
 from dotfe.reading import blocking_force  # noqa: E402
 
+COUNTS = Counter()
 
-def _timed(label, fn, *args, **kwargs):
-    t0 = time.perf_counter()
-    out = fn(*args, **kwargs)
-    print(f"  {label:<34} {time.perf_counter() - t0:7.2f} s")
-    return out
+
+def _counting(owner, name, key, when=None):
+    original = getattr(owner, name)
+
+    def wrapped(*args, **kwargs):
+        if when is None or when(*args, **kwargs):
+            COUNTS[key] += 1
+        return original(*args, **kwargs)
+    setattr(owner, name, wrapped)
+
+
+def _install_counters():
+    _counting(continuation, "_converged", "iterations")        # called once per iteration
+    _counting(DotModel, "internal", "assemblies",
+              when=lambda self, u, with_tangent=True: with_tangent)
+    _counting(spla, "eigsh", "eigen-solves")
+    for name in ("splu", "spsolve"):
+        _counting(spla, name, "factorizations")
+    try:                                   # the banded factorization, where the code has one
+        from dotfe import linear
+        _counting(linear.Factorized, "__init__", "factorizations")
+    except ImportError:
+        pass
+
+
+ROWS = []
+
+
+@contextmanager
+def step(label):
+    COUNTS.clear()
+    t0 = time.process_time()
+    yield
+    ROWS.append((label, time.process_time() - t0, COUNTS["iterations"], COUNTS["assemblies"],
+                 COUNTS["factorizations"], COUNTS["eigen-solves"]))
+
+
+def _table():
+    print(f"  {'step':<34} {'cpu s':>7} {'Newton':>7} {'assemb':>7} {'factor':>7} {'eigsh':>6}")
+    for label, dt, its, asm, fac, eig in ROWS:
+        print(f"  {label:<34} {dt:7.2f} {its:7d} {asm:7d} {fac:7d} {eig:6d}")
+    total = [sum(r[k] for r in ROWS) for k in range(1, 6)]
+    print(f"  {'total':<34} {total[0]:7.2f} {total[1]:7d} {total[2]:7d} {total[3]:7d} "
+          f"{total[4]:6d}")
+
+
+def _surface_record(design, material, mesh):
+    from dotfe.surface_file import SurfaceGrid
+    from dotfe.surface_stability import MODES
+    fractions = SurfaceGrid((0.2,), (0.15,)).pressure_fraction
+    t0, w0 = time.process_time(), time.perf_counter()
+    characterize(design, material, mesh, sweep_fractions=fractions, azimuthal_modes=MODES)
+    print(f"  {f'surface record ({len(fractions)} levels)':<34} {time.process_time() - t0:7.2f} "
+          f"cpu s, {time.perf_counter() - w0:.2f} s wall")
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--sweep-levels", type=int, default=10)
+    ap.add_argument("--thickness-mm", type=float, default=0.2)
+    ap.add_argument("--prestretch", type=float, default=0.15)
+    ap.add_argument("--modes", type=int, default=8, help="Fourier modes checked (0: none)")
+    ap.add_argument("--sweep-levels", type=int, default=0)
+    ap.add_argument("--surface-record", action="store_true",
+                    help="also time one design as a surface build computes it (its pressure "
+                         "levels and the Fourier check at each)")
     args = ap.parse_args()
     cfg = load_config()
-    design, material, mesh = cfg.dot, cfg.material, cfg.mesh
-    print(f"machine: {platform.machine()} {os.cpu_count()} cores, {platform.python_version()}")
+    material, mesh = cfg.material, cfg.mesh
+    design = DotDesign(thickness=args.thickness_mm * 1e-3, prestretch=args.prestretch,
+                       diameter=cfg.dot.diameter)
+    print(f"machine: {platform.machine()} {os.cpu_count()} cores, Python "
+          f"{platform.python_version()}")
     print(f"design t = {design.thickness * 1e3:g} mm, lambda = {design.prestretch:g}; mesh "
           f"{mesh.elements_through_thickness} x {mesh.elements_along_radius(design)} P2 cells")
-    characterize(design, material, mesh)  # warm-up: numba compiles or loads its cache
+    characterize(DotDesign(), material, mesh)  # warm-up: numba compiles or loads its cache
+    _install_counters()
+    modes = tuple(range(1, args.modes + 1))
     t0 = time.perf_counter()
-    fab = _timed("fabrication", fabricate, design, material, mesh)
+    with step("fabrication"):
+        fab = fabricate(design, material, mesh)
+    with step("natural frequency"):
+        natural_frequency(fab)
+    with step("critical pressure"):
+        suction = critical_load(fab, fab.u_on, "pressure")
+    with step("critical field ON->OFF (dP = 0)"):
+        writing = critical_load(fab, fab.u_on, "field")
+    with step("critical field OFF->ON (dP = 0)"):
+        critical_load(fab, fab.u_off, "field")
+    with step("blocking force (dP = 0)"):
+        reading = blocking_force(fab, fab.u_on)
+    if modes:
+        fm = FourierModes(fab.model)
+        with step("Fourier: ON state"):
+            on_state_frequencies(fm, fab.u_on, modes)
+        for name, snap, load in (("writing", writing, "field"), ("suction", suction, "pressure"),
+                                 ("reading", reading, "force")):
+            with step(f"Fourier: {name} path"):
+                path_stability(fab, snap, load, 0.0, modes, fm)
     print(f"  ({fab.model.ndofs} dofs)")
-    pcr = _timed("critical pressure", critical_load, fab, fab.u_on, "pressure").critical_load
-    _timed("critical field (dP = 0)", critical_load, fab, fab.u_on, "field")
-    _timed("blocking force (dP = 0)", blocking_force, fab, fab.u_on)
-    print(f"  {'full characterization':<34} {time.perf_counter() - t0:7.2f} s")
+    _table()
+    print(f"  {'full characterization, wall':<34} {time.perf_counter() - t0:7.2f} s")
+    if args.surface_record:
+        _surface_record(design, material, mesh)
     n = args.sweep_levels
+    if not n:
+        return
+    pcr = suction.critical_load
     t1 = time.perf_counter()
     for k in range(n):
         dp = (-0.9 + 1.8 * k / max(n - 1, 1)) * pcr
-        u = pressurize(fab, fab.u_on, dp)
-        critical_load(fab, u, "field", dp)
+        critical_load(fab, pressurize(fab, fab.u_on, dp), "field", dp)
     print(f"  {f'B_c sweep, {n} levels':<34} {time.perf_counter() - t1:7.2f} s")
     t2 = time.perf_counter()
     for k in range(n):

@@ -35,6 +35,8 @@ import scipy.sparse.linalg as spla
 from skfem import Basis, BilinearForm, ElementTriP2, ElementVector, FacetBasis
 
 from dotfe import kinematics as kin
+from dotfe.assembly import CsrPattern, quadratic_element_matrices
+from dotfe.linear import BandLayout
 from dotfe.material import stress_and_tangent
 from dotfe.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.mesh import INTORDER
@@ -102,6 +104,11 @@ def _volume_second_variation(du, v, w):
     return (2.0 if n == 0 else 1.0) * np.pi * value
 
 
+def _points_first(A):
+    """A tangent (c, d, e, q) laid out (e, q, c, d), contiguous."""
+    return np.ascontiguousarray(A.transpose(2, 3, 0, 1))
+
+
 class FourierModes:
     """Second variations K_n of a ``DotModel``'s energy at axisymmetric states."""
 
@@ -115,23 +122,37 @@ class FourierModes:
         self._dV = kin.volume_weight(self.basis) / (2.0 * np.pi)   # R dR dZ
         self._nodes = self.basis.doflocs
         self._mass, self._reduced_mass, self._gradients, self._transforms = {}, {}, {}, {}
+        self._kept, self._layouts = {}, {}
+        self._pattern = CsrPattern(self.basis.element_dofs, self.basis.N)
+        self._facet_pattern = CsrPattern(self.bottom.element_dofs, self.basis.N)
+        self._facet_values = None
+        self._last_state = (None, None)
 
     def _state(self, u0):
-        """The axisymmetric F0 at the quadrature points and its two tangents."""
-        F5 = self.model.deformation_gradient(u0)
-        G, K = self.model.G, self.model.K
-        return stress_and_tangent(F5, G, K)[1], sin_group_tangent(F5, G, K)
+        """The axisymmetric F0 at the quadrature points and its two tangents (those of the last
+        state asked for are kept: a path is checked for every n at the same points)."""
+        key = u0.tobytes()
+        if self._last_state[0] != key:
+            F5 = self.model.deformation_gradient(u0)
+            G, K = self.model.G, self.model.K
+            tangents = stress_and_tangent(F5, G, K)[1], sin_group_tangent(F5, G, K)
+            self._last_state = (key, tuple(_points_first(A) for A in tangents))
+        return self._last_state[1]
 
     def stiffness(self, u0, n, pressure=0.0):
         """K_n (csr, 3-component dofs a, b, c) at state u0 (the axisymmetric dofs)."""
         Ac, As = self._state(u0)
         if n not in self._gradients:
-            self._gradients[n] = _mode_gradients(self.basis, n)
+            # laid out (element, point, component, function) for the compiled element loop
+            self._gradients[n] = tuple(np.ascontiguousarray(B.transpose(2, 3, 0, 1))
+                                       for B in _mode_gradients(self.basis, n))
         Bc, Bs = self._gradients[n]
         weight = (2.0 if n == 0 else 1.0) * np.pi * self._dV
-        ke = (np.einsum("cieq,cdeq,djeq,eq->ije", Bc, Ac, Bc, weight)
-              + (np.einsum("cieq,cdeq,djeq,eq->ije", Bs, As, Bs, weight) if n else 0.0))
-        Kn = self._assemble(ke)
+        ke = np.zeros((Bc.shape[0], Bc.shape[3], Bc.shape[3]))
+        quadratic_element_matrices(Bc, Ac, weight, ke)
+        if n:
+            quadratic_element_matrices(Bs, As, weight, ke)
+        Kn = self._pattern.matrix(ke)
         if pressure:
             Kn = Kn - pressure * self._volume_hessian(u0, n)
         return Kn
@@ -148,19 +169,48 @@ class FourierModes:
 
     def _assemble(self, local):
         """csr from element matrices (nb, nb, e)."""
-        dofs = self.basis.element_dofs
-        rows = np.repeat(dofs[:, None, :], dofs.shape[0], axis=1).ravel()
-        cols = np.repeat(dofs[None, :, :], dofs.shape[0], axis=0).ravel()
-        return sp.coo_matrix((local.ravel(), (rows, cols)), shape=(self.basis.N,) * 2).tocsr()
+        return self._pattern.matrix(np.ascontiguousarray(local.transpose(2, 0, 1)))
 
-    def _volume_hessian(self, u0, n):
+    def _bottom_state(self, u0):
+        """r, z, dr/dS of the state on the bottom face, at the facet quadrature points."""
         plate, fb = self.model.plate, self.bottom
         u2 = plate.bottom.interpolate(u0)
         x = fb.global_coordinates().value
         t = np.array([-fb.normals[1], fb.normals[0]])
-        r, z = x[0] + u2[0], x[1] + u2[1]
         dr = t[0] * (1.0 + u2.grad[0][0]) + t[1] * u2.grad[0][1]
-        return _volume_second_variation.assemble(fb, n_mode=n, r=r, z=z, dr=dr)
+        return x[0] + u2[0], x[1] + u2[1], dr
+
+    def volume_hessian_by_form(self, u0, n):
+        """H_n by the skfem form ``_volume_second_variation`` (the readable definition)."""
+        r, z, dr = self._bottom_state(u0)
+        return _volume_second_variation.assemble(self.bottom, n_mode=n, r=r, z=z, dr=dr)
+
+    def _volume_hessian(self, u0, n):
+        """H_n as ``volume_hessian_by_form``, by the compiled element loop: the form's value is
+        v_i^T M v_j with v = (a, b, c, a', b') of a basis function and M symmetric (5 x 5), read
+        off term by term; the form called per pair of basis functions took 13 ms a matrix."""
+        r, z, dr = self._bottom_state(u0)
+        if self._facet_values is None:
+            fb = self.bottom
+            t = np.array([-fb.normals[1], fb.normals[0]])
+            along = lambda g: t[0] * g[0] + t[1] * g[1]  # noqa: E731
+            V = np.array([[np.asarray(phi)[0], np.asarray(phi)[1], np.asarray(phi)[2],
+                           along(phi.grad[0]), along(phi.grad[1])] for (phi,) in fb.basis])
+            self._facet_values = np.ascontiguousarray(V.transpose(2, 3, 1, 0))  # (f, q, p, i)
+        zero = np.zeros_like(r)
+        nz, ndr = n * z, n * dr
+        #       a     b     c     a'    b'
+        M = [[zero, zero, dr, z, nz],          # a
+             [zero, zero, ndr, nz, z],         # b
+             [dr, ndr, zero, r, zero],         # c
+             [z, nz, r, zero, zero],           # a'
+             [nz, z, zero, zero, zero]]        # b'
+        M = np.ascontiguousarray(np.array(M).transpose(2, 3, 0, 1))
+        weight = (2.0 if n == 0 else 1.0) * np.pi * self.bottom.dx
+        nb = self._facet_values.shape[3]
+        he = quadratic_element_matrices(self._facet_values, M, weight,
+                                        np.zeros((len(weight), nb, nb)))
+        return self._facet_pattern.matrix(he)
 
     def held_dofs(self, n):
         """Edge face clamped (a = b = c = 0); on the axis the regularity of mode n: n = 0 a = 0
@@ -183,6 +233,9 @@ class FourierModes:
     def reduce(self, Kn, n):
         """K_n on the free dofs, with n = 1's axis condition a = -b as a change of variables."""
         T = self._transform(n)
+        if n != 1:          # T only picks the free dofs: the same matrix, without the products
+            keep = self._kept[n]
+            return Kn.tocsr()[keep][:, keep].tocsc()
         return (T.T @ Kn @ T).tocsc()
 
     def _transform(self, n):
@@ -200,6 +253,7 @@ class FourierModes:
                 T[ib, ia] = -1.0
                 drop.add(int(ib))
         keep = np.array(sorted(set(range(N)) - drop))
+        self._kept[n] = keep                       # the dof each free dof is
         self._transforms[n] = T.tocsr()[:, keep]
         return self._transforms[n]
 
@@ -223,8 +277,23 @@ class FourierModes:
             self._reduced_mass[n] = self.reduce(self.mass(n), n)
         Mr = self._reduced_mass[n]
         Kr = 0.5 * (Kr + Kr.T)
-        vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", return_eigenvectors=False)
+        # shift-invert with (K + SHIFT M)^-1 from a banded factorization (``linear``)
+        shifted = self._band_layout(n).factorize(Kr + SHIFT * Mr)
+        inverse = spla.LinearOperator(Kr.shape, matvec=shifted.solve, dtype=float)
+        # six Lanczos vectors, not ARPACK's default 20: fewer solves, the same eigenvalue
+        vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", OPinv=inverse, ncv=6,
+                          return_eigenvectors=False)
         return float(vals[0])
+
+    def _band_layout(self, n):
+        """Mode n's free dofs numbered through the thickness first (by R, then Z)."""
+        if n not in self._layouts:
+            self._transform(n)
+            kept = self._kept[n]
+            R, Z = self._nodes[:, kept]
+            nfree = len(kept)
+            self._layouts[n] = BandLayout(nfree, np.arange(nfree), np.lexsort((Z, R)))
+        return self._layouts[n]
 
     def lowest_frequency(self, u0, n, pressure=0.0):
         """Signed lowest frequency (Hz): negative for an unstable mode (its growth rate)."""

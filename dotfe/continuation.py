@@ -12,7 +12,9 @@ adaptive steps and cut-backs. A step that cannot converge at the smallest step i
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+from dotfe.linear import BandLayout
 
 
 class ContinuationFailure(RuntimeError):
@@ -29,23 +31,41 @@ class Problem:
     u_scale: float = 1.0              # displacement scale (m) of the arclength metric
     lam_scale: float = 1.0            # load scale of the arclength metric
     force_scale: float = 1.0          # residual scale (N) for convergence
+    band_order: np.ndarray = None     # dofs in band order (``linear``); free dofs not in it
+                                      # are its border; None: reverse Cuthill-McKee
 
     def __post_init__(self):
         self.free = np.setdiff1d(np.arange(self.ndofs), self.fixed)
         if self.fixed1 is None:
             self.fixed1 = np.zeros_like(self.fixed0)
+        self._layout = None
 
     def impose(self, u, lam):
         u = u.copy()
         u[self.fixed] = self.fixed0 + lam * self.fixed1
         return u
 
-    def reduced(self, u, lam):
-        """Free-dof residual, tangent and dr/dlam (the lifting of moving held dofs included)."""
+    def linearized(self, u, lam):
+        """Free-dof residual, the full-dof tangent K and the free-dof dr/dlam (the lifting of
+        moving held dofs included); ``factorize(K)`` factorizes K's free-dof block."""
         r, K, r_lam = self.tangent(u, lam)
-        Kff = K[self.free][:, self.free]
-        r_lam = r_lam + K @ self._lift()
-        return r[self.free], Kff.tocsc(), r_lam[self.free]
+        if np.any(self.fixed1):
+            r_lam = r_lam + K @ self._lift()
+        return r[self.free], K, r_lam[self.free]
+
+    def factorize(self, K):
+        """``linear.Factorized`` of the free-dof block of the full-dof tangent K."""
+        if self._layout is None:
+            order = self.band_order
+            if order is None:
+                order = reverse_cuthill_mckee(K.tocsr(), symmetric_mode=True)
+            self._layout = BandLayout(self.ndofs, self.free, order)
+        return self._layout.factorize(K)
+
+    def reduced(self, u, lam):
+        """Free-dof residual, tangent (csc) and dr/dlam, for eigen-solves."""
+        r, K, r_lam = self.linearized(u, lam)
+        return r, K[self.free][:, self.free].tocsc(), r_lam
 
     def _lift(self):
         v = np.zeros(self.ndofs)
@@ -73,9 +93,9 @@ def newton(problem, u, lam, opts=NewtonOptions()):
     the two-cycles a contact edge or a nearly flat region can set up.
     """
     u = problem.impose(u, lam)
-    r, K, _ = problem.reduced(u, lam)
+    r, K, _ = problem.linearized(u, lam)
     for it in range(1, opts.max_iterations + 1):
-        du = spla.spsolve(K, -r)
+        du = -problem.factorize(K).solve(r)
         if not np.all(np.isfinite(du)):
             raise FloatingPointError("singular tangent")
         if _converged(problem, du, r, opts):
@@ -91,7 +111,7 @@ def _backtrack(problem, u, lam, du, r_norm, guard):
         trial = u.copy()
         trial[problem.free] += alpha * du
         try:
-            r, K, _ = problem.reduced(trial, lam)
+            r, K, _ = problem.linearized(trial, lam)
             if not guard or alpha < 0.1 or np.linalg.norm(r) < r_norm:
                 return trial, r, K
         except FloatingPointError:
@@ -105,6 +125,8 @@ class PathPoint:
     u: np.ndarray
     lam: float
     tangent_lam: float                # d lam / ds: its sign change marks a limit point
+    stable: bool = None               # the free-dof tangent is positive definite (from the
+                                      # corrector's last factorization, within tolerance of u)
 
 
 @dataclass
@@ -131,11 +153,12 @@ class Tracer:
         return np.sqrt(self.w_u * tu @ tu + self.w_l * tl * tl)
 
     def tangent_at(self, u, lam, previous=None, direction=1.0, factorized=None):
-        """Unit path tangent at (u, lam); ``factorized`` = (LU, dr/dlam) of the corrector's last
-        iterate saves a factorization (the iterate is within the Newton tolerance of u)."""
+        """Unit path tangent at (u, lam) and whether the tangent stiffness is positive definite
+        there; ``factorized`` = (factors, dr/dlam) of the corrector's last iterate saves a
+        factorization (the iterate is within the Newton tolerance of u)."""
         if factorized is None:
-            _, K, r_lam = self.p.reduced(u, lam)
-            lu = spla.splu(K)
+            _, K, r_lam = self.p.linearized(u, lam)
+            lu = self.p.factorize(K)
         else:
             lu, r_lam = factorized
         tu = -lu.solve(r_lam)
@@ -146,15 +169,15 @@ class Tracer:
             sign = np.sign(self.w_u * tu @ previous[0] + self.w_l * tl * previous[1]) or 1.0
         else:
             sign = direction
-        return tu * sign, tl * sign
+        return tu * sign, tl * sign, lu.positive_definite
 
     def _corrector(self, u, lam, tu, tl, u_pred_f, lam_pred):
         opts = self.opts.newton
         for it in range(1, opts.max_iterations + 1):
-            r, K, r_lam = self.p.reduced(u, lam)
+            r, K, r_lam = self.p.linearized(u, lam)
             g = self.w_u * tu @ (u[self.p.free] - u_pred_f) + self.w_l * tl * (lam - lam_pred)
-            lu = spla.splu(K)
-            a, b = lu.solve(r), lu.solve(r_lam)
+            lu = self.p.factorize(K)
+            a, b = lu.solve(np.column_stack([r, r_lam])).T
             c = self.w_u * tu
             dlam = (c @ a - g) / (self.w_l * tl - c @ b)
             du = -a - b * dlam
@@ -173,8 +196,8 @@ class Tracer:
 
         ``direction`` is the sign of d lam/ds at the start. Returns the list of PathPoints.
         """
-        tu, tl = self.tangent_at(u0, lam0, direction=direction)
-        history = [PathPoint(u0, lam0, tl)]
+        tu, tl, stable = self.tangent_at(u0, lam0, direction=direction)
+        history = [PathPoint(u0, lam0, tl, stable)]
         ds = self.opts.ds
         u, lam = u0, lam0
         for _ in range(self.opts.max_steps):
@@ -187,8 +210,8 @@ class Tracer:
                 try:
                     u_new, lam_new, its, lu = self._corrector(guess, lam_pred, tu, tl, u_pred_f,
                                                               lam_pred)
-                    tu_new, tl_new = self.tangent_at(u_new, lam_new, previous=(tu, tl),
-                                                     factorized=lu)
+                    tu_new, tl_new, stable = self.tangent_at(u_new, lam_new, previous=(tu, tl),
+                                                             factorized=lu)
                     break
                 except (FloatingPointError, RuntimeError, ValueError) as err:
                     ds *= 0.5
@@ -196,7 +219,7 @@ class Tracer:
                         raise ContinuationFailure(
                             f"path stalled at lam = {lam:.6g} after {len(history)} points: {err}")
             u, lam, tu, tl = u_new, lam_new, tu_new, tl_new
-            point = PathPoint(u, lam, tl)
+            point = PathPoint(u, lam, tl, stable)
             history.append(point)
             if on_point is not None:
                 on_point(point)

@@ -87,7 +87,8 @@ def clamped_problem(model, design, tangent, fraction):
     held = np.zeros(len(fixed)) if pushed_by_lam else fraction * move
     return Problem(tangent, model.ndofs, fixed, held, move if pushed_by_lam else None,
                    u_scale=design.thickness, lam_scale=1.0,
-                   force_scale=model.material.youngs_modulus * design.thickness ** 2)
+                   force_scale=model.material.youngs_modulus * design.thickness ** 2,
+                   band_order=model.band_order)
 
 
 def mirror_state(plate, u):
@@ -111,11 +112,17 @@ def buckling_onset_strain(design):
     return 14.68 * design.thickness ** 2 / (18.0 * design.plate_radius ** 2)
 
 
+def can_buckle(design):
+    """Whether ``fabricate`` takes the design: a pre-stretch that cannot buckle the plate is
+    refused. Transverse shear makes thick plates buckle somewhat below the thin-plate strain,
+    so only less than half of it is refused."""
+    return design.edge_compression_strain >= 0.5 * buckling_onset_strain(design)
+
+
 def _check_buckles(design):
-    """Refuse a pre-stretch that cannot buckle the plate. Transverse shear makes thick plates
-    buckle somewhat below the thin-plate strain, so only less than half of it is refused."""
+    """Refuse a pre-stretch that cannot buckle the plate (``can_buckle``)."""
     onset = buckling_onset_strain(design)
-    if design.edge_compression_strain < 0.5 * onset:
+    if not can_buckle(design):
         raise ValueError(
             f"prestretch {design.prestretch:g} cannot buckle a {design.thickness * 1e3:g} mm plate: "
             f"its edge strain {design.edge_compression_strain:.3g} is below half the buckling "

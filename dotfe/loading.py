@@ -151,9 +151,11 @@ class _SurfaceWatch:
     def check(self, point, past_global):
         if past_global:
             return
-        ev, pr = critical_mode(self.problem, point.u, point.lam)
-        if ev < 0 and pr < LOCAL_MODE_PARTICIPATION and self.since is None:
-            self.since, self.since_peak = point.lam, max(self.peak, point.lam)
+        # a positive definite tangent has no eigenvalue below zero: no eigen-solve needed
+        if self.since is None and not point.stable:
+            ev, pr = critical_mode(self.problem, point.u, point.lam)
+            if ev < 0 and pr < LOCAL_MODE_PARTICIPATION:
+                self.since, self.since_peak = point.lam, max(self.peak, point.lam)
         if self.since is not None and point.lam > (1 + 0.5 * self.RECOVERY) * self.since_peak:
             self.since = None      # the path climbed on past the local fold: passed
         self.peak = max(self.peak, point.lam)

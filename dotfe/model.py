@@ -14,11 +14,11 @@ volume under the bottom face, whose gradient is the follower pressure load and w
 load stiffness.
 """
 import numpy as np
-import scipy.sparse as sp
 from skfem import BilinearForm, LinearForm
 
 from dotfe import kinematics as kin
-from dotfe.assembly import CsrPattern, element_arrays
+from dotfe.assembly import (CsrPattern, component_functions, element_arrays,
+                            quadratic_element_matrices)
 from dotfe.units import MU0
 from dotfe.material import energy_density
 
@@ -74,9 +74,8 @@ class BottomFace:
         self.dr0 = tangent[0]
         self.w = 2 * np.pi * fb.dx
         self.dofs = fb.element_dofs
-        nb = len(phis)
-        self._rows = np.repeat(self.dofs[:, None, :], nb, axis=1).ravel()
-        self._cols = np.repeat(self.dofs[None, :, :], nb, axis=0).ravel()
+        self._Phi_t = np.ascontiguousarray(self.Phi.transpose(2, 3, 0, 1))   # (e, q, a, i)
+        self._pattern = CsrPattern(self.dofs, fb.N)
 
     def volume(self, u):
         """V(u) = int 2 pi r z dr/dS dS: the volume between the bottom face and z = 0."""
@@ -96,10 +95,11 @@ class BottomFace:
         if not with_tangent:
             return g, None
         zero = np.zeros_like(r)
-        M = np.array([[zero, dr, z], [dr, zero, r], [z, r, zero]]) * self.w
-        He = np.einsum("aieq,abeq,bjeq->ije", self.Phi, M, self.Phi)
-        H = sp.coo_matrix((He.ravel(), (self._rows, self._cols)), shape=(n, n)).tocsr()
-        return g, H
+        M = np.array([[zero, dr, z], [dr, zero, r], [z, r, zero]])
+        nb = self._Phi_t.shape[3]
+        He = quadratic_element_matrices(self._Phi_t, np.ascontiguousarray(M.transpose(2, 3, 0, 1)),
+                                        self.w, np.zeros((len(self.w), nb, nb)))
+        return g, self._pattern.matrix(He)
 
 
 class DotModel:
@@ -111,6 +111,7 @@ class DotModel:
         basis = plate.basis
         self.B = kin.gradient_operator(basis)
         self._Bt = np.ascontiguousarray(self.B.transpose(2, 3, 0, 1))   # (e, q, c, i)
+        self._functions = component_functions(self.B)
         self.R = kin.radius(basis)          # reference radius at the quadrature points
         self.dV = kin.volume_weight(basis)
         self.dofs = basis.element_dofs                      # (Nbfun, nelems)
@@ -119,10 +120,20 @@ class DotModel:
         self.K = material.bulk_modulus
         self.field_load = self._field_load()
         self.bottom = BottomFace(plate.bottom)
+        self.band_order = self._band_order()
 
     @property
     def ndofs(self):
         return self.plate.ndofs
+
+    def _band_order(self):
+        """The dofs numbered through the thickness first (by R, then Z; u_r before u_z): the
+        tangent is then a band of half-width 57 (6 cells through t) whatever the plate's length
+        (``linear``)."""
+        R, Z = self.plate.locations
+        by_location = np.lexsort((Z, R))
+        return np.column_stack([self.plate.r_dofs[by_location],
+                                self.plate.z_dofs[by_location]]).ravel()
 
     def deformation_gradient(self, u):
         return kin.deformation_gradient(self.B, u[self.dofs])
@@ -131,7 +142,7 @@ class DotModel:
         """Internal force f_int(u) and its tangent (csr) or None."""
         u_local = np.ascontiguousarray(u[self.dofs].T)
         f_local, k_local, min_det = element_arrays(self._Bt, u_local, self.dV, self.G, self.K,
-                                                   with_tangent)
+                                                   with_tangent, *self._functions)
         if min_det <= 0.0:
             raise FloatingPointError("element inverted (det F <= 0)")
         f = np.bincount(self.dofs.T.ravel(), f_local.ravel(), minlength=self.ndofs)

@@ -111,7 +111,9 @@ class _Indenter:
         vals = np.r_[k * s * dh, -k * s * dh, -k * s * dh, k * s * dh, k * d2s * H,
                      k * ds * h, k * ds * h, -k * ds * h, -k * ds * h]
         C = sp.coo_matrix((vals, (rows, cols)), shape=(n + 1, n + 1)).tocsr()
-        K = sp.bmat([[K, None], [None, sp.csr_matrix((1, 1))]], format="csr") + C
+        K = K.tocsr()          # one empty row and column more (bmat cost more than the rest)
+        K = sp.csr_matrix((K.data, K.indices, np.append(K.indptr, K.indptr[-1])),
+                          shape=(n + 1, n + 1)) + C
         dR = np.zeros(n + 1)
         dR[n] = 1.0
         return R, K, dR
@@ -123,8 +125,10 @@ def blocking_force(fab, u_start, pressure=0.0, opts=None):
     ind = _Indenter(fab, pressure)
     t, E = fab.design.thickness, fab.material.youngs_modulus
     base = fab.clamped_problem(ind.shell)
+    # the indenter's height, coupled to every node in contact, is the band's border
     problem = Problem(ind.tangent, ind.n + 1, base.fixed, base.fixed0, None,
-                      u_scale=t, lam_scale=E * t ** 2, force_scale=E * t ** 2)
+                      u_scale=t, lam_scale=E * t ** 2, force_scale=E * t ** 2,
+                      band_order=fab.model.band_order)
     # first touch: a small force on the pole, equilibrated (the indenter needs a contact)
     z_top = ind.gaps(np.append(u_start, 0.0))
     touch = 1e-4 * E * t ** 2

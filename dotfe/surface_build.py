@@ -20,6 +20,7 @@ from dotfe.surface_file import (UNITS, SurfaceFileError, SurfaceGrid, design_key
 from dotfe.units import section_to_mapping
 from dotfe.characterize import characterize, pressure_level
 from dotfe.design import DotDesign
+from dotfe.fabrication import can_buckle
 from dotfe.engine import Engine
 from dotfe import surface_stability as stability
 
@@ -178,20 +179,19 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
         return 0
     fractions = grid.pressure_fraction
     engine, t0, failed = Engine(workers, dask_address), time.perf_counter(), 0
-    cost_left = sum(_expected_cost(p) for p in todo)
-    cost_done = 0.0
+    clock = TimeLeft(todo, fractions, workers)
+    say(f"{path}: ~{_minutes(clock.left())} to compute at {max(workers, 1)} worker(s) (estimate "
+        "from measured costs per design; refined as designs finish)")
     try:
         jobs = [(p, material, mesh, fractions) for p in todo]
-        for n, record in enumerate(engine.run(design_record, jobs), start=1):
+        for n, (record, seconds) in enumerate(engine.run(timed_design_record, jobs), start=1):
             payload["designs"][index[design_key(record["thickness_mm"], record["prestretch"],
                                                 record["diameter_mm"])]] = record
             write_surface(path, payload)
             failed += record["status"] == "failed"
-            cost = _expected_cost((record["thickness_mm"], 0, record["diameter_mm"]))
-            cost_done, cost_left = cost_done + cost, cost_left - cost
-            elapsed = time.perf_counter() - t0
-            say(_progress_line(record, done0 + n, total, failed, elapsed,
-                               elapsed * cost_left / cost_done))
+            clock.finished(record, seconds)
+            say(_progress_line(record, done0 + n, total, failed, time.perf_counter() - t0,
+                               clock.left()))
             if on_saved is not None:
                 on_saved(record)
     finally:
@@ -199,12 +199,66 @@ def build_surface(path, grid, material, mesh, workers=1, dask_address=None, comm
     return len(todo)
 
 
-def _expected_cost(point):
-    """Relative cost of a design for the time-left estimate: the elements along the radius grow
-    as D/t and the continuation steps with them (measured at the production mesh: t = 0.05 mm
-    costs ~6 x and t = 0.025 mm ~30 x what t = 0.2 mm does)."""
-    t_mm, _, d_mm = point
-    return (d_mm / t_mm) ** 1.5
+def timed_design_record(point, material, mesh, fractions):
+    """(``design_record``, the seconds it took in its worker)."""
+    t0 = time.perf_counter()
+    record = design_record(point, material, mesh, fractions)
+    return record, time.perf_counter() - t0
+
+
+class TimeLeft:
+    """The time-left estimate of a build, from measured per-design costs.
+
+    A design's cost is its weight (D/t)^1.4 (the dofs grow as D/t, the continuation steps about
+    as (D/t)^0.4: t = 0.05 mm costs ~7 times t = 0.2 mm at D = 1.45 mm, bench_dot.py) times the
+    seconds per weight unit and pressure level, measured on the designs finished so far that
+    went past fabrication, and before any has, ``SECONDS_PER_WEIGHT`` (this machine). A design
+    whose pre-stretch cannot buckle its plate is refused before any work and weighs nothing; a
+    finished design's weight leaves the sum whatever its outcome. The old estimate, elapsed
+    time scaled by the weight done, read the thick plates that fail at once in fabrication as
+    work done and was ~300 times short at the start (issue 19)."""
+
+    # measured: the t = 0.2 mm, lambda = 0.15, D = 1.45 mm design (weight 16) with the Fourier
+    # check at 5 pressure levels, 7.8 s on one core of the 2-core x86_64 VM (bench_dot.py
+    # --surface-record): 0.1 s per weight unit and level
+    SECONDS_PER_WEIGHT = 0.1
+
+    def __init__(self, todo, fractions, workers=1):
+        self.levels = max(len(fractions), 1)
+        self.workers = max(workers, 1)
+        self.weights = {design_key(*p): design_weight(p) for p in todo}
+        self.weight_done = self.seconds_done = 0.0
+
+    def finished(self, record, seconds):
+        """A design finished after ``seconds`` in its worker."""
+        weight = self.weights.pop(design_key(record["thickness_mm"], record["prestretch"],
+                                             record["diameter_mm"]), 0.0)
+        fabricated = not any(f.startswith("fabrication") for f in record.get("failures") or ())
+        if weight and fabricated:
+            self.weight_done += weight
+            self.seconds_done += seconds
+
+    def rate(self):
+        """Seconds per weight unit of one design with all its pressure levels."""
+        if self.weight_done:
+            return self.seconds_done / self.weight_done
+        return self.SECONDS_PER_WEIGHT * self.levels
+
+    def left(self):
+        """Seconds of wall time left: the designs' costs shared over the workers."""
+        left = sum(self.weights.values())
+        busy = min(self.workers, max(len(self.weights), 1))
+        return left * self.rate() / busy
+
+
+def design_weight(point):
+    """Relative cost of a design (``TimeLeft``); 0 for one the FE refuses before any work."""
+    t_mm, lam, d_mm = point
+    try:
+        design = DotDesign(thickness=t_mm * 1e-3, prestretch=lam, diameter=d_mm * 1e-3)
+    except ValueError:
+        return 0.0
+    return (d_mm / t_mm) ** 1.4 if can_buckle(design) else 0.0
 
 
 def _progress_line(record, done, total, failed, elapsed, left):

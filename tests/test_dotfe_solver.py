@@ -1,0 +1,111 @@
+"""The fast paths of the FE (issue 15) against their plain definitions.
+
+- ``linear``: the banded Cholesky / LU of the free-dof tangent against a dense solve (round-off
+  of the condition number), its positive-definiteness against the dense eigenvalues, and the
+  indenter's border dof (Schur complement) against the dense bordered matrix.
+- The tangents are symmetric (second derivatives of a potential): the banded Cholesky reads the
+  upper triangle only, so this is what makes it right.
+- ``assembly.element_arrays`` (the loops over B's non-zeros) against the einsum contraction
+  F = I + B u, f = B^T P dV, k = B^T A B dV with the material's own P and A.
+- ``azimuthal``'s compiled volume Hessian of mode n against the skfem form.
+"""
+import numpy as np
+import pytest
+
+from dotfe.azimuthal import FourierModes
+from dotfe.kinematics import deformation_gradient
+from dotfe.loading import _tangent
+from dotfe.material import stress_and_tangent
+from dotfe.reading import _Indenter
+from dotfe.continuation import Problem
+
+
+def _dense_free(problem, K):
+    free = problem.free
+    return K.toarray()[np.ix_(free, free)]
+
+
+@pytest.fixture(scope="module")
+def pressed(default_dot):
+    """The ON state's clamped problem under field and suction, with its tangent."""
+    problem = default_dot.clamped_problem(_tangent(default_dot.model, pressure=-20e3, field=-0.2))
+    _, K, _ = problem.linearized(default_dot.u_on, 0.0)
+    return problem, K
+
+
+def test_banded_solve_matches_a_dense_solve(pressed):
+    problem, K = pressed
+    A = _dense_free(problem, K)
+    b = np.random.default_rng(1).standard_normal((len(problem.free), 2))
+    x = problem.factorize(K).solve(b)
+    cond = np.linalg.cond(A)
+    assert np.abs(x - np.linalg.solve(A, b)).max() <= 1e-15 * cond * np.abs(x).max()
+
+
+def test_positive_definite_is_the_sign_of_the_lowest_eigenvalue(pressed):
+    """Stable ON state: Cholesky succeeds; shifted past its lowest eigenvalue the tangent is
+    indefinite, Cholesky fails, and the LU that takes over still solves it."""
+    problem, K = pressed
+    A = _dense_free(problem, K)
+    lowest = np.linalg.eigvalsh(A)[0]
+    assert lowest > 0 and problem.factorize(K).positive_definite
+    shifted = K.copy().tolil()
+    for i in problem.free:
+        shifted[i, i] -= 2 * lowest
+    shifted = shifted.tocsr()
+    factors = problem.factorize(shifted)
+    assert not factors.positive_definite
+    b = np.ones(len(problem.free))
+    B = A - 2 * lowest * np.eye(len(A))
+    x = factors.solve(b)
+    assert np.abs(B @ x - b).max() <= 1e-15 * np.linalg.cond(B) * np.abs(b).max()
+
+
+def test_the_indenters_height_is_eliminated_exactly(default_dot):
+    """The indenter's height, outside the band, by its Schur complement: the bordered solve
+    equals the dense one and the definiteness is the whole matrix's."""
+    ind = _Indenter(default_dot, 0.0)
+    base = default_dot.clamped_problem(ind.shell)
+    problem = Problem(ind.tangent, ind.n + 1, base.fixed, base.fixed0,
+                      band_order=default_dot.model.band_order)
+    U = np.append(default_dot.u_on, np.max(ind.gaps(np.append(default_dot.u_on, 0.0))) - 1e-7)
+    _, K, _ = problem.linearized(U, 1e-3)
+    factors = problem.factorize(K)
+    assert factors.ne == 1
+    A = _dense_free(problem, K)
+    b = np.random.default_rng(2).standard_normal(len(problem.free))
+    x = factors.solve(b)
+    assert np.abs(A @ x - b).max() <= 1e-15 * np.linalg.cond(A) * np.abs(b).max()
+    assert factors.positive_definite == (np.linalg.eigvalsh(A)[0] > 0)
+
+
+def test_tangents_are_symmetric(default_dot, pressed):
+    """Field, pressure and contact tangents are Hessians of one potential: symmetric to
+    round-off (1e-12 of the largest entry)."""
+    _, K = pressed
+    ind = _Indenter(default_dot, 5e3)
+    U = np.append(default_dot.u_on, np.max(ind.gaps(np.append(default_dot.u_on, 0.0))) - 1e-6)
+    _, Kc, _ = ind.tangent(U, 1e-3)
+    for M in (K, Kc):
+        assert abs(M - M.T).max() <= 1e-12 * abs(M).max()
+
+
+def test_element_loops_match_the_einsum_contraction(default_dot):
+    model, u = default_dot.model, default_dot.u_on
+    F = deformation_gradient(model.B, u[model.dofs])
+    P, A = stress_and_tangent(F, model.G, model.K)
+    f_e = np.einsum("cieq,ceq,eq->ie", model.B, P, model.dV)
+    k_e = np.einsum("cieq,cdeq,djeq,eq->eij", model.B, A, model.B, model.dV, optimize=True)
+    f = np.bincount(model.dofs.ravel(), f_e.ravel(), minlength=model.ndofs)
+    K = model._pattern.matrix(np.ascontiguousarray(k_e))
+    f_fast, K_fast = model.internal(u)
+    assert np.abs(f_fast - f).max() <= 1e-12 * np.abs(f).max()
+    assert abs(K_fast - K).max() <= 1e-12 * abs(K).max()
+
+
+@pytest.mark.parametrize("n", [0, 1, 3])
+def test_mode_volume_hessian_matches_the_form(default_dot, n):
+    fm = FourierModes(default_dot.model)
+    fast = fm._volume_hessian(default_dot.u_on, n)
+    form = fm.volume_hessian_by_form(default_dot.u_on, n)
+    assert abs(fast - form).max() <= 1e-12 * abs(form).max()
