@@ -28,7 +28,8 @@ def register(sub):
     p.add_argument("--sweep", type=int, default=0, metavar="N",
                    help="sweep B_c over dP in (-P_cr, P_cr) and F over [0, P_cr) with N levels")
     p.add_argument("--mesh-level", type=int, default=0, choices=range(0, 3),
-                   help="0: production mesh; each level halves the elements in both directions")
+                   help="0: production mesh; each level splits every element in two in both "
+                        "directions (a convergence check: 4x the unknowns a level)")
     p.add_argument("--modes", type=int, default=8, metavar="N",
                    help="check the ON state and the writing and suction paths against azimuthal "
                         "Fourier modes n = 1..N (0: skip); default 8")
@@ -69,7 +70,7 @@ def run(args):
     mesh.elements_along_radius(design)       # an absurd D/t is refused here, not run for hours
     result = characterize(design, cfg.material, mesh, pressures_kPa=args.pressure_kPa,
                           sweep_levels=args.sweep, azimuthal_modes=args.modes,
-                          progress=None if args.json else say)
+                          progress=say)      # on stderr: with --json too
     if args.save:
         result.save(args.save)
         print(f"wrote {args.save}", file=sys.stderr)

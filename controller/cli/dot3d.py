@@ -61,6 +61,6 @@ def run(args):
     design = dataclasses.replace(cfg.dot, **changes)
     result = characterize3d(design, cfg.material, spec, remanence=args.remanence,
                             tilt_deg=args.tilt_deg, backend=args.solver,
-                            say=None if args.json else (lambda text: say(text.lstrip('. '))))
+                            say=lambda text: say(text.lstrip('. ')))   # stderr, --json too
     print(json.dumps(dataclasses.asdict(result)) if args.json else table(result))
     return 0 if result.snapped else 1
