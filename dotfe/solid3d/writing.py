@@ -156,24 +156,22 @@ def _ramp_segment(path, B0, u0, step, resolution, max_field):
         return None if lu.negative_eigenvalues else u      # None (not known): stable
 
     B_lo, B_hi = B0, None
+
+    def probe(B):
+        """Narrow the bracket at B: a stable state there raises its bottom, none its top."""
+        nonlocal B_lo, B_hi
+        u = stable_state(B)
+        if u is None:
+            B_hi = B
+        else:
+            accepted.append((B, u))
+            B_lo = B
     while B_hi is None:
-        B = B_lo + step
-        if B > max_field:
+        if B_lo + step > max_field:
             raise PathFailure(f"no snap below {max_field * 1e3:.0f} mT")
-        u = stable_state(B)
-        if u is None:
-            B_hi = B
-        else:
-            accepted.append((B, u))
-            B_lo = B
+        probe(B_lo + step)
     while B_hi - B_lo > resolution:
-        B = 0.5 * (B_lo + B_hi)
-        u = stable_state(B)
-        if u is None:
-            B_hi = B
-        else:
-            accepted.append((B, u))
-            B_lo = B
+        probe(0.5 * (B_lo + B_hi))
     accepted.sort(key=lambda p: p[0])
     return accepted, B_hi
 
