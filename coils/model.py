@@ -10,11 +10,7 @@ from coils.effective import crosstalk_matrix, neighbour_summary
 from coils.field import AirCoreCoil
 from coils.geometry import coil_properties
 from coils.inductance import air_core_inductance
-from coils.saturating_pulse import pulse_current, pulse_pieces
-
-
-def _floats(values):
-    return tuple(float(v) for v in values)
+from coils.saturating_pulse import pulse_current, pulse_decay_time
 
 
 @dataclass(frozen=True)
@@ -134,9 +130,8 @@ class Drive:
     def decay_time(self, width):
         """Time (s) the current takes to fall to 0 after a pulse of ``width`` (s) ends."""
         if self.linkage is not None:
-            return pulse_pieces(float(self.voltage), float(self.resistance),
-                                float(self.diode_drop), *map(_floats, self.linkage),
-                                float(width))[2]
+            return pulse_decay_time(self.voltage, self.resistance, self.diode_drop,
+                                    *self.linkage, width)
         i_end = self.voltage / self.resistance * (1.0 - np.exp(-width / self.tau))
         back = (self.voltage + 2 * self.diode_drop) / self.resistance
         return self.tau * np.log((i_end + back) / back)

@@ -74,12 +74,21 @@ def pulse_pieces(voltage, resistance, diode_drop, currents, linkage, width):
     return tuple(rise), tuple(decay), end - width
 
 
+def _pieces(voltage, resistance, diode_drop, currents, linkage, width):
+    """``pulse_pieces`` of plain floats (the arguments' arrays made hashable for its cache)."""
+    return pulse_pieces(float(voltage), float(resistance), float(diode_drop),
+                        tuple(map(float, currents)), tuple(map(float, linkage)), float(width))
+
+
+def pulse_decay_time(voltage, resistance, diode_drop, currents, linkage, width):
+    """Time (s) the current takes to fall to 0 after the pulse of ``width`` (s) ends."""
+    return _pieces(voltage, resistance, diode_drop, currents, linkage, width)[2]
+
+
 def pulse_current(t, voltage, resistance, diode_drop, currents, linkage, width):
     """I(t) (A) of the pulse (starting at t = 0, polarity +1; 0 before it and after the
     decay)."""
-    rise, decay, decay_time = pulse_pieces(float(voltage), float(resistance), float(diode_drop),
-                                           tuple(map(float, currents)),
-                                           tuple(map(float, linkage)), float(width))
+    rise, decay, decay_time = _pieces(voltage, resistance, diode_drop, currents, linkage, width)
     t = np.asarray(t, float)
     during = _value(list(rise), np.clip(t, 0.0, width))
     after = np.maximum(_value(list(decay), np.clip(t, width, width + decay_time)), 0.0)
