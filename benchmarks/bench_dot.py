@@ -99,6 +99,9 @@ def main():
     ap.add_argument("--prestretch", type=float, default=0.15)
     ap.add_argument("--modes", type=int, default=8, help="Fourier modes checked (0: none)")
     ap.add_argument("--sweep-levels", type=int, default=0)
+    ap.add_argument("--off-to-on", action="store_true",
+                    help="also trace OFF -> ON at dP = 0 (before issue 15's last step the "
+                         "characterization did; it is ON -> OFF's mirror image)")
     ap.add_argument("--surface-record", action="store_true",
                     help="also time one design as a surface build computes it (its pressure "
                          "levels and the Fourier check at each)")
@@ -123,8 +126,9 @@ def main():
         suction = critical_load(fab, fab.u_on, "pressure")
     with step("critical field ON->OFF (dP = 0)"):
         writing = critical_load(fab, fab.u_on, "field")
-    with step("critical field OFF->ON (dP = 0)"):
-        critical_load(fab, fab.u_off, "field")
+    if args.off_to_on:          # the mirror of ON -> OFF: characterize does not trace it
+        with step("critical field OFF->ON (dP = 0)"):
+            critical_load(fab, fab.u_off, "field")
     with step("blocking force (dP = 0)"):
         reading = blocking_force(fab, fab.u_on)
     if modes:

@@ -244,17 +244,20 @@ class FourierModes:
             return self._transforms[n]
         held, axis = self.held_dofs(n)
         N = self.basis.N
-        T = sp.identity(N, format="lil")
+        rows, cols, vals = [np.arange(N)], [np.arange(N)], [np.ones(N)]     # the identity ...
         drop = set(held.tolist())
-        if n == 1:          # b on the axis is -a there: its column moves onto a's
+        if n == 1:          # ... and b on the axis is -a there: its column moves onto a's
             a_axis = axis[0][np.argsort(self._nodes[1, axis[0]])]
             b_axis = axis[1][np.argsort(self._nodes[1, axis[1]])]
-            for ia, ib in zip(a_axis, b_axis):
-                T[ib, ia] = -1.0
-                drop.add(int(ib))
+            rows.append(b_axis)
+            cols.append(a_axis)
+            vals.append(-np.ones(len(b_axis)))
+            drop.update(int(ib) for ib in b_axis)
         keep = np.array(sorted(set(range(N)) - drop))
         self._kept[n] = keep                       # the dof each free dof is
-        self._transforms[n] = T.tocsr()[:, keep]
+        T = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(N, N))
+        self._transforms[n] = T[:, keep]
         return self._transforms[n]
 
     def mass(self, n, density=REFERENCE_DENSITY):

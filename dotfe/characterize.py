@@ -184,10 +184,10 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         res.field_path_field_mT = [round(float(b) * 1e3, 4) for b in snap.loads]
         res.field_path_pole_mm = _mm(snap.pole)
         res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]
-    snap = run("critical_field_off_to_on", critical_load, fab, fab.u_off, "field",
-               careful=CAREFUL_TRACE)
-    if snap is not None:
-        res.critical_field_off_to_on_mT = round(snap.critical_load * 1e3, 4)
+    # OFF -> ON at dP = 0 is the mirror image z -> -z of ON -> OFF, and so is the discrete
+    # problem (mirror-symmetric dofs and quadrature; OFF is ON's re-converged mirror): the two
+    # traces agree to 5e-13 (tests/test_surface.py), so the second is not run
+    res.critical_field_off_to_on_mT = res.critical_field_mT
     ind = reading = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
     if ind is not None:
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)

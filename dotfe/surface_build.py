@@ -26,7 +26,9 @@ from dotfe import surface_stability as stability
 
 NOTES = [
     "critical_field_off_to_on_mT at dP != 0 is critical_field_on_to_off_mT at -dP (mirror "
-    "relation; exact but for the top/bottom face areas, 0.5 % in tests); at dP = 0 it is computed",
+    "relation; exact but for the top/bottom face areas, 0.5 % in tests); at dP = 0 it equals "
+    "critical_field_on_to_off_mT (the discrete problem is its own mirror image: the two snaps "
+    "traced separately agree to 5e-13)",
     "height_top_mm is the top-surface rise of the pole, what a finger feels",
     "blocking_force_mN is null at dP < 0 (the read phase uses overpressure)",
     "field_path_*: the ON -> OFF equilibrium path at dP = 0 (field against pole rise), from the "

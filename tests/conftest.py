@@ -10,10 +10,17 @@ as missing, to try this rule on a machine that has them.
 """
 import os
 
-import pytest
+# One BLAS thread, as the command line sets (controller/cli/__init__.py): the FE's tangents are
+# thin bands, and OpenBLAS's threads spin against the other work on a 2-core machine (the
+# axisymmetric reference fixture of tests/test_solid3d_loads.py: 6 s one-threaded, 352 s with
+# the other core busy). It takes where numpy is not loaded yet (no plugin here loads it); a
+# user's own setting wins.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from dotfe.design import DotDesign, Material, MeshSpec
-from dotfe.fabrication import fabricate
+import pytest  # noqa: E402
+
+from dotfe.design import DotDesign, Material, MeshSpec  # noqa: E402
+from dotfe.fabrication import fabricate  # noqa: E402
 
 SYSTEM_LIBRARIES = ("ngspice", "liblouis", "brltty")
 HIDE_VARIABLE = "BRAILLE_SIM_HIDE_LIBRARIES"

@@ -38,12 +38,24 @@ def test_pressure_alone_snaps_at_the_critical_pressure(small):
     assert dot.critical_field(-0.95 * pcr, "on_to_off") == pytest.approx(b90 / 2, rel=1e-9)
 
 
-def test_mirror_symmetry_where_both_directions_are_computed(small):
-    """Mirror symmetry z -> -z at dP = 0: B_c(ON->OFF) = B_c(OFF->ON). At dP = 0 the surface
-    build traces both snaps separately (from the ON state, field down; from the OFF state, field
-    up), so every design of the test surface and of the shipped one is a check. The mesh is its
-    own mirror image: only the solver tolerance and the 1e-4 mT rounding of the file differ,
-    rel 1e-3 (as tests/test_validation.py allows the direct FE comparison)."""
+def test_off_to_on_field_at_zero_pressure_is_the_traced_mirror_snap(default_dot):
+    """Mirror symmetry z -> -z at dP = 0: B_c(OFF->ON) = B_c(ON->OFF). ``characterize`` records
+    the first as the second without tracing it; here both snaps are traced separately (from the
+    ON state, field down; from the OFF state, field up) on the production mesh. The mesh is its
+    own mirror image and OFF is ON's re-converged mirror, so they agree to the Newton tolerance
+    (measured 5e-13 relative at t = 0.2 mm, lambda = 0.15): rel 1e-9."""
+    from dotfe.loading import critical_load
+    down = critical_load(default_dot, default_dot.u_on, "field")
+    up = critical_load(default_dot, default_dot.u_off, "field")
+    assert up.critical_load == pytest.approx(down.critical_load, rel=1e-9)
+    # and they are two different paths: the poles move in opposite directions
+    assert np.sign(up.pole[-1] - up.pole[0]) == -np.sign(down.pole[-1] - down.pole[0])
+
+
+def test_surface_records_the_mirror_at_zero_pressure(small):
+    """Every done design of the test surface and of the shipped one stores B_c(OFF->ON) =
+    B_c(ON->OFF) at dP = 0 (the shipped file's dP = 0 values were traced separately before
+    issue 15 and agree to its 1e-4 mT rounding; rel 1e-6 allows that)."""
     from dotfe.surface import ResponseSurface
     checked = 0
     for surface in (small, ResponseSurface.load()):
@@ -53,7 +65,7 @@ def test_mirror_symmetry_where_both_directions_are_computed(small):
                 continue
             down = rec["critical_field_on_to_off_mT"][zero]
             up = rec["critical_field_off_to_on_mT"][zero]
-            assert up == pytest.approx(down, rel=1e-3), (rec["thickness_mm"], rec["prestretch"])
+            assert up == pytest.approx(down, rel=1e-6), (rec["thickness_mm"], rec["prestretch"])
             checked += 1
     assert checked >= 4 + 50
 

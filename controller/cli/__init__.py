@@ -7,7 +7,14 @@ Bad input ends in one line, no traceback."""
 import argparse
 import difflib
 import importlib
+import os
 import sys
+
+# The FE's tangents are thin bands (LAPACK on 1-10 k unknowns): BLAS threads only add their
+# start-up, and on a busy 2-core machine they spin against the other work. `dot` on the default
+# design: 6.6 s one-threaded, 7.3 s with OpenBLAS's 2 threads on an idle machine, 141 s with the
+# other core busy (issue 15). Set before numpy loads; a user's own setting wins.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 SUBCOMMANDS = ("dot", "dot3d", "power", "surface", "design", "margins", "translate", "type", "cache", "serve")
 
