@@ -9,7 +9,12 @@ the n = 1 onset of the Fourier check. Figures (with --plot DIR): the pole agains
 and the shell just before and just after the snap (mid-surface deflection).
 
     OMP_NUM_THREADS=1 nice -n 10 python examples/dot_3d.py [--quick] [--plot DIR]
-        [--mesh AROUND RADIAL THROUGH] [--tilts 0 0.25 0.5 1 2]
+        [--mesh AROUND RADIAL THROUGH] [--tilts 0 0.25 0.5 1 2] [--loads]
+
+With --loads (stage 4): P_cr by suction alone, the blocking force of the flat indenter, and
+B_c ON -> OFF (radial and quadrant, 1 deg) at the axisymmetric dP = -0.45 P_cr, beside the
+axisymmetric numbers (``dotfe.solid3d.suction``, ``indenter``; about 30 more minutes on the
+production mesh).
 
 B_c is read by ``dotfe.solid3d.writing.field_ramp``: the largest field with a stable state,
 then the jump by damped relaxation.
@@ -24,6 +29,20 @@ harmonic's share). Axisymmetric fold 691.9 mT, Fourier n = 1 onset 550.3 mT. Thr
 thickness the 3-D snap still converges: 4 cells through t (35,235 unknowns) give 555.3 mT at
 1 deg (2 cells, 32 x 6: loss of stability at 641 mT). Fabrication 290-560 s, one writing ramp
 170-520 s (the machine's load varied 3-7 on 2 cores).
+
+Stage 4 (--loads), same production mesh, radial remanence unless named, load average 5-7:
+blocking force 59.43 mN against the axisymmetric 60.49 (-1.75 %), peak at 0.21 mm of travel
+(0.217), no local snap, 338 s. B_c ON -> OFF at the axisymmetric dP = -0.45 P_cr = -32.70 kPa,
+1 deg: 298.1 mT radial, 296.9 mT quadrant (axisymmetric fold 381.9, Fourier n = 1 onset
+274.2), 405-523 s; at the 3-D model's own -0.45 P_cr = -26.51 kPa: 350.6 mT radial. Suction
+alone loses the state at P_cr = 58.91 kPa (bracket 58.906-58.938 kPa, 775 s), the symmetric
+branch included (no state past it with the stability unchecked either), 19 % below the
+axisymmetric fold (72.68 kPa) and 10 % below its n = 1 onset (65.27): not yet validated.
+There the two softest modes are the global n = 1 and one confined to the bottom face's pole
+node, which also stops the 32 x 6 x 2 mesh at 36 kPa (33.6 with core 0.35), while 32 x 6 x 3
+loses stability at 62.0 kPa and folds at 75.0 (+3.2 %) and 24 x 6 x 2 at 74.0 / 76.4: a
+discretization mode at the pole, not mesh-converged; the relaxation past it did not settle in
+300 steps. See tests/test_solid3d_loads.py.
 """
 import argparse
 import time
@@ -34,6 +53,8 @@ import numpy as np
 from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.solid3d.mesh import Mesh3DSpec
 from dotfe.solid3d.protocol import dot_from_state, fabricate3d
+from dotfe.solid3d.indenter import blocking_force
+from dotfe.solid3d.suction import critical_pressure, pressurize
 from dotfe.solid3d.writing import field_ramp
 
 DESIGN = DotDesign(thickness=0.2e-3, prestretch=0.15)
@@ -94,7 +115,33 @@ def _line(s, t1):
             f"{time.perf_counter() - t1:.0f} s")
 
 
-def main(quick=False, mesh=None, tilts=(0.0, 0.25, 0.5, 1.0, 2.0), plot_dir=None, state=None):
+def loads(dot, axi):
+    """P_cr, F and the assisted B_c in 3-D beside the axisymmetric model's; a dict (SI)."""
+    t1 = time.perf_counter()
+    ps = critical_pressure(dot, dot.u_on, keep_states=False)
+    print(f"  P_cr {ps.critical_pressure / 1e3:.2f} kPa (fold of the path "
+          f"{ps.fold_pressure / 1e3:.2f}; "
+          f"{'landed' if ps.landed else 'relaxation did not settle'}) against the axisymmetric "
+          f"fold {axi.critical_pressure_kPa:.2f} kPa and its n = {axi.asymmetric_mode_pressure} "
+          f"onset {axi.critical_pressure_asymmetric_kPa} kPa; {time.perf_counter() - t1:.0f} s")
+    t1 = time.perf_counter()
+    ind = blocking_force(dot, dot.u_on)
+    print(f"  F {ind.blocking_force * 1e3:.2f} mN (axisymmetric {axi.blocking_force_mN:.2f} mN; "
+          f"{ind.ended}; {ind.jumps} local snaps passed); {time.perf_counter() - t1:.0f} s")
+    dP = -0.45 * axi.critical_pressure_kPa * 1e3
+    u = pressurize(dot, dot.u_on, dP)
+    out = {"P_cr_kPa": ps.critical_pressure / 1e3, "P_fold_kPa": ps.fold_pressure / 1e3,
+           "F_mN": ind.blocking_force * 1e3}
+    for pattern in ("radial", "quadrant"):
+        t1 = time.perf_counter()
+        s = field_ramp(dot.with_remanence(pattern), u, 1.0, pressure=dP)
+        out[f"B_c_assisted_{pattern}_mT"] = s.critical_field * 1e3
+        print(f"  {pattern} remanence, 1 deg, dP = {dP / 1e3:.2f} kPa: " + _line(s, t1))
+    return out
+
+
+def main(quick=False, mesh=None, tilts=(0.0, 0.25, 0.5, 1.0, 2.0), plot_dir=None, state=None,
+         with_loads=False):
     spec = Mesh3DSpec(*(mesh or (QUICK if quick else PRODUCTION)))
     t0 = time.perf_counter()
     if state:
@@ -127,7 +174,8 @@ def main(quick=False, mesh=None, tilts=(0.0, 0.25, 0.5, 1.0, 2.0), plot_dir=None
     print("  quadrant remanence, tilt  1.00 deg: " + _line(quadrant, t1))
     if plot_dir:
         plot(plot_dir, dot, paths, quadrant)
-    return {"h_mid_mm": h_mid * 1e3, "h_top_mm": h_top * 1e3,
+    extra = loads(dot, axi) if with_loads else {}
+    return extra | {"h_mid_mm": h_mid * 1e3, "h_top_mm": h_top * 1e3,
             "axisymmetric_h_mid_mm": axi.height_mid_mm,
             "critical_field_mT": {t: s.critical_field * 1e3 for t, s in paths.items()},
             "quadrant_critical_field_mT": quadrant.critical_field * 1e3,
@@ -142,5 +190,7 @@ if __name__ == "__main__":
     ap.add_argument("--tilts", nargs="*", type=float, default=[0.0, 0.25, 0.5, 1.0, 2.0])
     ap.add_argument("--plot", metavar="DIR", help="write the PNG figures (and the ON state) into DIR")
     ap.add_argument("--state", metavar="NPY", help="start from a saved ON state of this mesh")
+    ap.add_argument("--loads", action="store_true",
+                    help="also P_cr, the blocking force and B_c at -0.45 P_cr (stage 4)")
     a = ap.parse_args()
-    main(a.quick, a.mesh, tuple(a.tilts), a.plot, a.state)
+    main(a.quick, a.mesh, tuple(a.tilts), a.plot, a.state, a.loads)

@@ -12,21 +12,54 @@ def test_dot3d_snaps_a_coarse_dot_below_the_axisymmetric_fold(capsys):
     lambda = 0.15, radial remanence, 1 degree tilt: the dot snaps through to the dimple at a
     field below the axisymmetric fold (691.9 mT on the production mesh, issue 16; the 3-D
     path has every mode the axisymmetric one has, so it may only lose stability earlier),
-    with the height within 5 % of the axisymmetric 0.4502 mm (mid-surface)."""
+    with the height within 5 % of the axisymmetric 0.4502 mm (mid-surface). Pressure and
+    indenter skipped here (their wiring: the next test; their physics:
+    tests/test_solid3d_loads.py)."""
     code = main(["dot3d", "--thickness-mm", "0.2", "--prestretch", "0.15", "--mesh-3d", "16",
-                 "3", "1", "--remanence", "radial", "--solver", "superlu", "--json"])
+                 "3", "1", "--remanence", "radial", "--solver", "superlu", "--no-pressure",
+                 "--no-indenter", "--json"])
     captured = capsys.readouterr()
     out = json.loads(captured.out)
     assert code == 0 and out["snapped"] and out["unknowns"] == 1323
     assert "... fabrication (3-D)" in captured.err           # progress on stderr, --json too
     assert 0 < out["critical_field_mT"] < 691.9
     assert out["height_mid_mm"] == pytest.approx(0.4502, rel=0.05)
+    assert out["critical_pressure_kPa"] is None and out["blocking_force_mN"] is None
+
+
+def test_dot3d_passes_the_load_options_and_prints_every_load(monkeypatch, capsys):
+    """The options reach ``characterize3d`` as asked, and the table shows P_cr (with the
+    path's fold), the assisted B_c at its dP, F and a step's note; the 3-D FE is replaced by a
+    stand-in returning known numbers (the FE itself: tests/test_solid3d_loads.py)."""
+    from dotfe.solid3d import characterize as ch
+    seen = {}
+
+    def fake(design, material, spec, **kwargs):
+        seen.update(kwargs)
+        return ch.Characterization3D(
+            0.2, 0.15, 1.45, "16 around", 1323, "superlu", "radial", 1.0, 0.45, 0.42, 600.0,
+            [], True, 10, 1.0, critical_pressure_kPa=80.25, pressure_fold_kPa=84.5,
+            assist_pressure_kPa=-12.5, critical_field_assisted_mT=350.0, assisted_snapped=True,
+            blocking_force_mN=59.75, step_seconds={"fabrication": 1.0},
+            notes=["a note from a step"])
+    monkeypatch.setattr(ch, "characterize3d", fake)
+    assert main(["dot3d", "--assist-pressure-kPa", "-12.5", "--no-indenter"]) == 0
+    table = capsys.readouterr().out
+    assert seen["assist_pressure_kPa"] == -12.5 and seen["pressure"] and not seen["indenter"]
+    for text in ("80.25 kPa", "fold of the path 84.50 kPa", "dP=-12.50 kPa)  350.0 mT",
+                 "59.75 mN", "note: a note from a step"):
+        assert text in table
+    assert main(["dot3d", "--no-pressure", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert not seen["pressure"] and seen["indenter"] and out["blocking_force_mN"] == 59.75
 
 
 @pytest.mark.parametrize("argv, message", [
     (["--tilt-deg", "30"], "--tilt-deg must lie in"),
     (["--mesh-3d", "12", "3", "1"], "around must be a multiple of 8"),
-    (["--mesh-3d", "16", "0", "1"], "radial must be a positive integer")])
+    (["--mesh-3d", "16", "0", "1"], "radial must be a positive integer"),
+    (["--assist-pressure-kPa", "30"], "--assist-pressure-kPa must be negative"),
+    (["--assist-pressure-kPa", "-30", "--no-pressure"], "contradict each other")])
 def test_dot3d_refuses_a_bad_mesh_or_tilt_in_one_line(argv, message, capsys):
     assert main(["dot3d", *argv]) == 2
     err = capsys.readouterr().err

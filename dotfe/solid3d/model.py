@@ -1,6 +1,8 @@
 """The dot's 3-D discrete energy: neo-Hookean solid plus Zhao et al.'s hard-magnetic term.
 
-    Pi(u) = int W(F) dV - (1/mu0) int (F B^r) . B^a dV
+    Pi(u) = int W(F) dV - (1/mu0) int (F B^r) . B^a dV - dP V(u)
+
+(the last term the follower pressure on the bottom face, ``pressure``).
 
 The magnetic term (Zhao, Kim, Yuk, Wang and Zhao 2019) is linear in F, so for a uniform
 applied field B^a it is a dead load: node a carries the force B^a g_a with
@@ -17,6 +19,7 @@ from dotfe.design import QUADRANT_TO_RADIAL
 from dotfe.units import MU0
 from dotfe.solid3d.assembly import CsrPattern, element_energy, element_loop
 from dotfe.solid3d.element import GAUSS3, hex27_shape, reference_geometry, tensor_rule
+from dotfe.solid3d.pressure import BottomFace
 
 REMANENCE_PATTERNS = ("quadrant", "radial")
 
@@ -49,6 +52,7 @@ class Solid3D:
         self.node_field_weight = np.bincount(mesh.elements.ravel(), ga.ravel(),
                                              minlength=mesh.nnodes)
         self.remanence = remanence
+        self.bottom = BottomFace(mesh, self.pattern)
 
     @property
     def ndofs(self):
@@ -79,13 +83,33 @@ class Solid3D:
         data[self.pattern.diagonal[fixed]] = 1.0
         return f, self.pattern.matrix(data)
 
-    def residual(self, u, fixed, field=(0.0, 0.0, 0.0), with_tangent=True):
-        """r = f_int - f_field on the free dofs (0 on held ones), and the tangent."""
-        f, K = self.internal(u, fixed, with_tangent)
-        r = f - np.where(fixed, 0.0, self.field_load(field))
+    def residual(self, u, fixed, field=(0.0, 0.0, 0.0), with_tangent=True, pressure=0.0):
+        """r = f_int - f_field - dP dV/du on the free dofs (0 on held ones), and the tangent."""
+        r, K, _ = self.residual_and_volume_gradient(u, fixed, field, pressure, with_tangent,
+                                                    need_gradient=False)
         return r, K
 
-    def energy(self, u, field=(0.0, 0.0, 0.0)):
-        """Pi(u): strain energy minus the field's work (J)."""
+    def residual_and_volume_gradient(self, u, fixed, field=(0.0, 0.0, 0.0), pressure=0.0,
+                                     with_tangent=True, need_gradient=True):
+        """As ``residual``, plus dV/du (None unless needed or a pressure acts): a pressure
+        continuation needs it as -dr/ddP (as ``dotfe.model``'s method of that name)."""
+        f, K = self.internal(u, fixed, with_tangent)
+        r = f - np.where(fixed, 0.0, self.field_load(field))
+        g = None
+        if pressure != 0.0 or need_gradient:
+            g = self.bottom.gradient(u, fixed)
+            r = r - pressure * g
+            if with_tangent and pressure != 0.0:
+                K = self.pattern.matrix(K.data - pressure * self.bottom.hessian_data(u, fixed))
+        return r, K, g
+
+    def volume(self, u):
+        """The chamber volume V(u) under the bottom face (m^3, above z = 0; half of it on a
+        half model)."""
+        return self.bottom.volume(u)
+
+    def energy(self, u, field=(0.0, 0.0, 0.0), pressure=0.0):
+        """Pi(u): strain energy minus the field's and the pressure's work (J)."""
         u_e = np.ascontiguousarray(u[self.dofs].reshape(len(self.dofs), -1, 3))
-        return element_energy(self.dNdX, self.dV, u_e, self.G, self.K) - self.field_load(field) @ u
+        strain = element_energy(self.dNdX, self.dV, u_e, self.G, self.K)
+        return strain - self.field_load(field) @ u - pressure * self.volume(u)

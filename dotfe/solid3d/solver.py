@@ -6,7 +6,7 @@ because the axisymmetric module calls SuperLU directly. Held dofs stay in the sy
 identity rows (``assembly``), so u, r and every solve live on all dofs.
 
 A ``Path`` is ``tangent(u, lam) -> (r, K, dr/dlam)`` with r = 0 on held dofs, and
-``impose(u, lam)`` setting the held values.
+``impose(u, lam)`` setting the held values (and, for ``ramp.relax``, ``energy(u, lam)``).
 """
 from dataclasses import dataclass, field
 
@@ -30,6 +30,7 @@ class Path:
     u_tol: float = 1e-8
     r_tol: float = 1e-8
     max_iterations: int = 12
+    energy: callable = None        # Pi(u, lam), J: where a method needs it (``ramp.relax``)
 
     def converged(self, du, r):
         return (np.max(np.abs(du)) <= self.u_tol * self.u_scale

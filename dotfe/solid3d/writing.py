@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dotfe.solid3d.solver import Arclength, ArclengthOptions, Path, PathFailure, newton
+from dotfe.solid3d.ramp import load_ramp
+from dotfe.solid3d.solver import Arclength, ArclengthOptions, Path
 
 FIELD_SCALE = 0.1        # T: the arclength metric's field scale (as ``dotfe.loading``)
 SNAP_UNLOAD = 0.01       # past the fold, a 1 % fall of the field confirms the snap
@@ -101,6 +102,7 @@ class Ramp3D:
     snapped: bool                     # the last jump ended in the other state
     resolution: float                 # T: bracket width of each jump's field
     states: list = field(default_factory=list, repr=False)   # (before, after) the snap
+    landed: bool = True               # the relaxation past the last jump settled
 
     @property
     def pole_after(self):
@@ -108,89 +110,36 @@ class Ramp3D:
 
 
 def field_ramp(dot, u_start, tilt_deg=1.0, step=0.02, resolution=5e-4, max_field=2.0,
-               max_jumps=4, keep_states=True):
-    """Ramp the tilted field in steps, each a Newton solve from the last stable state, until
-    no stable state is found (Newton fails, or the tangent has a negative eigenvalue where the
-    solver reports inertia). The bracket is bisected to ``resolution`` (T), then the state is
+               max_jumps=4, keep_states=True, pressure=0.0):
+    """Ramp the tilted field in steps (``ramp.load_ramp``: each a Newton solve from the last
+    stable state, until no stable state is found: Newton fails, or the tangent has a negative
+    eigenvalue where the solver reports inertia), at a fixed pressure difference ``pressure``
+    (Pa; ``u_start`` equilibrated at it, ``suction.pressurize``). The bracket is bisected to
+    ``resolution`` (T), then the state is
     relaxed at the upper end by damped pseudo-dynamics (``relax``) to where the pole jumps. A
     jump that leaves the dot on its side (a local fold: the flattened cap) is passed and the
     ramp goes on from where it landed, up to ``max_jumps``. B_c is the field of the jump that
     takes the dot over: the fold of its path or its loss of stability at a bifurcation,
     whichever comes first (at zero tilt with the radial remanence the state stays exactly
-    axisymmetric and the relaxation cannot leave the bifurcation: the ramp then ends there,
-    ``snapped`` False, its B_c the loss of stability), reproducibly (no ramp rate or damping enters it, and no corner of
-    the path has to be followed, which stalls arclength at a nearly perfect bifurcation)."""
+    axisymmetric; the relaxation leaves the bifurcation by a push along its critical mode
+    where the solver reports inertia, and with SuperLU cannot: the ramp then ends there,
+    ``snapped`` False, its B_c the loss of stability), reproducibly (no ramp rate or damping
+    enters it, and no corner of the path has to be followed, which stalls arclength at a
+    nearly perfect bifurcation)."""
     against = -np.sign(dot.pole_deflection(u_start))
-    e = field_direction(tilt_deg, against)
-    path = _field_path(dot, e)
-    pole_node = dot.mesh.pole("mid")
-    side = np.sign(dot.pole_deflection(u_start))
-    accepted, jumps, B0, u0 = [], [], 0.0, u_start
-    for _ in range(max_jumps):
-        segment, B_hi = _ramp_segment(path, B0, u0, step, resolution, max_field)
-        accepted += segment
-        u_after = relax(dot, path, segment[-1][1], B_hi)
-        jumps.append((segment[-1][0], float(segment[-1][1][3 * pole_node + 2]),
-                      float(u_after[3 * pole_node + 2])))
-        if np.sign(jumps[-1][2]) != side:
-            break
-        if abs(jumps[-1][2] - jumps[-1][1]) < 1e-3 * dot.design.thickness:
-            break      # an exactly symmetric state at a bifurcation: nothing breaks its symmetry
-        B0, u0 = B_hi, u_after
-    return Ramp3D(jumps[-1][0], tilt_deg, np.array([b for b, _ in accepted]),
-                  np.array([u[3 * pole_node + 2] for _, u in accepted]),
-                  np.array([u[3 * pole_node] for _, u in accepted]), jumps,
-                  bool(np.sign(jumps[-1][2]) != side), resolution,
-                  [segment[-1][1], u_after] if keep_states else [])
+    path = _field_path(dot, field_direction(tilt_deg, against), pressure)
+    r = load_ramp(dot, path, u_start, step, resolution, max_field, max_jumps, keep_states)
+    return Ramp3D(r.critical_load, tilt_deg, r.loads, r.pole, r.tilt_x, r.jumps, r.snapped,
+                  r.resolution, r.states, r.landed)
 
 
-def _ramp_segment(path, B0, u0, step, resolution, max_field):
-    """Stable states from (B0, u0) up to the first field without one: (states, that field)."""
-    accepted = [(B0, u0)]
-
-    def stable_state(B):
-        try:
-            u, _, lu = newton(path, _secant(accepted, B), B)
-        except (FloatingPointError, RuntimeError):
-            return None
-        return None if lu.negative_eigenvalues else u      # None (not known): stable
-
-    B_lo, B_hi = B0, None
-
-    def probe(B):
-        """Narrow the bracket at B: a stable state there raises its bottom, none its top."""
-        nonlocal B_lo, B_hi
-        u = stable_state(B)
-        if u is None:
-            B_hi = B
-        else:
-            accepted.append((B, u))
-            B_lo = B
-    while B_hi is None:
-        if B_lo + step > max_field:
-            raise PathFailure(f"no snap below {max_field * 1e3:.0f} mT")
-        probe(B_lo + step)
-    while B_hi - B_lo > resolution:
-        probe(0.5 * (B_lo + B_hi))
-    accepted.sort(key=lambda p: p[0])
-    return accepted, B_hi
-
-
-def _secant(accepted, B):
-    """Predictor: linear extrapolation through the two accepted states nearest below B."""
-    below = sorted((p for p in accepted if p[0] < B), key=lambda p: p[0])
-    if len(below) < 2:
-        return below[-1][1]
-    (b0, u0), (b1, u1) = below[-2], below[-1]
-    return u1 + (u1 - u0) * (B - b1) / (b1 - b0)
-
-
-def _field_path(dot, e):
+def _field_path(dot, e, pressure=0.0):
+    """lam = |B^a| along the unit direction e, at a fixed pressure difference (Pa)."""
     model, fixed, held = dot.model, dot.fixed, dot.held
     load = np.where(fixed, 0.0, model.field_load(e))
 
     def tangent(u, lam):
-        r, K = model.residual(u, fixed, lam * e)
+        r, K = model.residual(u, fixed, lam * e, pressure=pressure)
         return r, K, -load
 
     def impose(u, lam):
@@ -200,42 +149,5 @@ def _field_path(dot, e):
     t, E = dot.design.thickness, dot.material.youngs_modulus
     path = Path(tangent, impose, u_scale=t, lam_scale=FIELD_SCALE, force_scale=E * t ** 2,
                 solver=dot.solver)
-    path.field = e
+    path.energy = lambda u, lam: model.energy(u, lam * e, pressure)   # for ``ramp.relax``
     return path
-
-
-def relax(dot, path, u, B, max_steps=300):
-    """Where the snap lands: the energy at fixed field B minimized from state u (past the
-    fold, or unstable) by damped Newton steps (K + mu c) du = -r, c the tangent's mean
-    diagonal, a uniform damping: an implicit Euler step of the overdamped dynamics
-    c du/dt = -r with time step 1/mu. mu starts at 1; a step that lowers the energy
-    Pi(u) = int W - B^a . f is taken and mu falls 3 times, one that does not (or inverts an
-    element) is refused and mu rises 4 times. Overdamped, so it ends in a stable state
-    downhill of u (checked by the inertia where the solver reports it): the pole's jump the
-    paper reads B_c from. One factorization a step."""
-    t = dot.design.thickness
-    free = ~dot.fixed
-    diag = dot.model.pattern.diagonal[free]
-    e_field = path.field
-    energy = lambda v: dot.model.energy(v, B * e_field)   # noqa: E731
-    mu, pi = 1.0, energy(u)
-    for _ in range(max_steps):
-        r, K, _ = path.tangent(u, B)
-        stiffness = float(np.mean(K.data[diag]))
-        K.data[diag] += mu * stiffness
-        lu = path.solver.factorize(K)
-        du = -lu.solve(r)
-        if mu < 1e-6 and path.converged(du, r):
-            if not lu.negative_eigenvalues:
-                return u + du
-            mu = 1.0                      # a saddle: push off it again
-        try:
-            pi_new = energy(u + du)
-            taken = pi_new < pi or (np.max(np.abs(du)) < 1e-6 * t and mu < 1e-3)
-        except FloatingPointError:
-            taken = False
-        if taken:
-            u, pi, mu = u + du, pi_new, mu / 3.0
-        else:
-            mu *= 4.0
-    raise PathFailure(f"relaxation at {B * 1e3:.1f} mT did not settle in {max_steps} steps")
