@@ -203,11 +203,12 @@ def test_half_and_full_models_carry_the_same_pressure_and_indenter():
     assert f[1] == pytest.approx(f[0], rel=1e-6)
 
 
-@pytest.mark.slow
+# long, not slow: 38 s with PARDISO but 248 s with SuperLU, which is what CI has (no MKL)
+@pytest.mark.long
 def test_medium_blocking_force_against_the_axisymmetric_one(axisymmetric):
     """On 32 x 6 x 2 (10,155 unknowns; about a minute) the blocking force within 10 % of the
     axisymmetric production F (60.49 mN): measured 56.83 mN, -6 % (the coarse 16 x 3 x 2:
-    -1.2 %; the production 3-D mesh: ``test_production_loads_within_2_percent``), along a smooth
+    -1.2 %; the production 3-D mesh: ``test_production_blocking_force_within_2_percent``), along a smooth
     path (no local snap passed) that ends by the force's fall past the peak."""
     dot = fabricate3d(DESIGN, Material(), MEDIUM, "radial")
     ind = blocking_force(dot, dot.u_on)
