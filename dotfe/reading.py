@@ -21,18 +21,10 @@ import numpy as np
 import scipy.sparse as sp
 
 from dotfe.continuation import NewtonOptions, Problem, newton
+from dotfe.indenter_shape import (CONTACT_RAMP_RATIO, INDENTER_DIAMETER_RATIO,
+                                   RIM_WIDTH_RATIO, SNAP_FORCE_DROP, smooth_rim)
 from dotfe.loading import trace_snap, _tangent
 
-INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
-# A fold of the force after which it falls less than this and climbs again is the ring-contact
-# transition inside the contact (the flattened cap buckles into a dimple), not the snap: the
-# dot is still ON. The blocking force is the largest force before a fall of 10 %, or before
-# the pole is pressed down to the clamp plane (the dot is then flat: erased).
-SNAP_FORCE_DROP = 0.10
-RIM_WIDTH_RATIO = 0.02
-# the penalty stiffness ramps up over this penetration (/ t): 1e-4 t still lets a node leaving
-# the inner edge of a contact ring stall the path (t = 0.1 mm; D/t = 22.7 at lambda = 0.1)
-CONTACT_RAMP_RATIO = 1e-3
 PENALTY = 1e4                   # contact stiffness per node, in units of E t
 
 
@@ -59,15 +51,7 @@ class _Indenter:
         self.delta = CONTACT_RAMP_RATIO * fab.design.thickness
 
     def _rim(self, r):
-        """Smooth rim: weight 1 inside r < R - w, 0 outside R, smoothstep between (and its
-        first two r-derivatives). A sharp rim would switch a penetrating node's force off in one
-        step as it slides out, which stalls arclength; w = 2 % of D, a small fillet."""
-        x = np.clip((self.radius - r) / self.rim_width, 0.0, 1.0)
-        inside = (x > 0) & (x < 1)
-        s = x * x * (3 - 2 * x)
-        ds = np.where(inside, -6 * x * (1 - x) / self.rim_width, 0.0)
-        d2s = np.where(inside, (6 - 12 * x) / self.rim_width ** 2, 0.0)
-        return s, ds, d2s
+        return smooth_rim(r, self.radius, self.rim_width)
 
     def current(self, U):
         idx = self.top

@@ -27,15 +27,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dotfe.indenter_shape import (CONTACT_RAMP_RATIO, INDENTER_DIAMETER_RATIO,
+                                   RIM_WIDTH_RATIO, SNAP_FORCE_DROP, smooth_rim)
 from dotfe.solid3d.element import GAUSS3, quad9_shape, tensor_rule
 from dotfe.solid3d.ramp import relax
 from dotfe.solid3d.solver import Path, newton
 
-INDENTER_DIAMETER_RATIO = 0.8   # paper sections 3.1 and 5.2
-RIM_WIDTH_RATIO = 0.02          # as ``dotfe.reading``
-CONTACT_RAMP_RATIO = 1e-3       # as ``dotfe.reading``
 PENALTY = 1e3                   # contact stiffness per area, in units of E / t
-SNAP_FORCE_DROP = 0.10          # as ``dotfe.reading``
 
 
 def top_face_weights(mesh):
@@ -93,13 +91,7 @@ class Indenter:
         return float(x[r < self.radius, 2].max())
 
     def _rim(self, r):
-        """Smooth rim (``dotfe.reading._Indenter._rim``): s(r) and its first two derivatives."""
-        x = np.clip((self.radius - r) / self.rim, 0.0, 1.0)
-        inside = (x > 0) & (x < 1)
-        s = x * x * (3 - 2 * x)
-        ds = np.where(inside, -6 * x * (1 - x) / self.rim, 0.0)
-        d2s = np.where(inside, (6 - 12 * x) / self.rim ** 2, 0.0)
-        return s, ds, d2s
+        return smooth_rim(r, self.radius, self.rim)
 
     def _law(self, g):
         """H(g), h = H' and h' of the ramped penalty (per unit k), 0 for g <= 0."""
