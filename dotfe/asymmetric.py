@@ -9,6 +9,11 @@
   upper bound. A path is checked at its fold (the point of largest load) first; only a mode
   found unstable there is searched for by bisection over the path (eigenvalues fall
   monotonically along a loading path; where they do not, an earlier crossing could be missed).
+- The concave face near the pole, compressed past a surface instability, can make K_n (n >= 2)
+  indefinite by a mode confined to the first element at the axis, with an eigenvalue far below
+  zero that the shift-invert solve for the one nearest zero does not see. The sign of a
+  Cholesky does (Sylvester's inertia): such modes are reported apart (``surface_mode``), not
+  taken as the snap's onset, since their wavelength is the mesh's.
 """
 from dataclasses import dataclass
 
@@ -87,6 +92,12 @@ class PathStability:
     mode: int = None                 # None: no n >= 1 unstable before the axisymmetric fold
     load: float = None               # the load (T, Pa or N) where its eigenvalue crosses zero
     unstable_at_start: tuple = ()    # modes already unstable at the path's first state
+    # a mode confined to the compressed face near the pole: K_n indefinite far below zero while
+    # the eigenvalue nearest zero is not negative (``FourierModes.is_stable``); the first such n
+    # along the path and the loads of the last path point without it and the first with it
+    # (0, 0 where the path's first state has it already). Not an onset of the snap: reported.
+    surface_mode: int = None
+    surface_load: tuple = None
 
     @property
     def asymmetric(self):
@@ -115,15 +126,11 @@ def contact_stiffness(fm, indenter, U):
     return sp.coo_matrix((vals, (rows, cols)), shape=(N, N)).tocsr()
 
 
-def _crossing(path, ev, n, lo, hi, e_lo, e_hi):
-    """Bisect path indices [lo stable, hi unstable] for mode n; the zero crossing's load."""
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        e_mid = ev(mid, n)
-        if e_mid < 0:
-            hi, e_hi = mid, e_mid
-        else:
-            lo, e_lo = mid, e_mid
+def _crossing(path, ev, stable, n, lo, hi):
+    """Bisect path indices [lo stable, hi unstable] for mode n by ``stable`` (one Cholesky where
+    K_n is definite), then the zero crossing's load between the last two, from their eigenvalues."""
+    lo, hi = _bisect(lambda k: stable(k, n), lo, hi)
+    e_lo, e_hi = ev(lo, n), ev(hi, n)
     w = e_lo / (e_lo - e_hi)
     return (1 - w) * path[lo].lam + w * path[hi].lam
 
@@ -142,30 +149,80 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
     if load == "force":
         indenter = _Indenter(fab, pressure)
 
-    def ev(k, n):
-        """Lowest omega^2 of mode n at path point k (the contact matrix built once a point)."""
+    def arguments(k):
+        """Mode n's state, pressure and contact matrix at path point k (the contact built once
+        a point)."""
         extra = None
         if load == "force":
             if k not in contact:
                 contact[k] = contact_stiffness(fm, indenter, path[k].u)
             extra = contact[k]
-        return fm.lowest_eigenvalue(path[k].u[:ndofs], n, pressure_of(path[k]), extra)
+        return path[k].u[:ndofs], pressure_of(path[k]), extra
+
+    def ev(k, n):
+        """Lowest omega^2 of mode n at path point k."""
+        u, p, extra = arguments(k)
+        return fm.lowest_eigenvalue(u, n, p, extra)
+
+    def definite(k, n):
+        u, p, extra = arguments(k)
+        return fm.is_stable(u, n, p, extra)
+
+    def stable(k, n):
+        """Whether mode n's eigenvalue nearest zero is >= 0 at point k: a positive definite K_n
+        says so by one Cholesky; only where that fails is the eigenvalue solved for, since a
+        mode confined to the pole's compressed face can make K_n indefinite far below zero,
+        where the shift-invert solve (and so this check) does not look (``FourierModes``)."""
+        u, p, extra = arguments(k)
+        return definite(k, n) or ev(k, n) >= 0
 
     result, first = PathStability(), None
+    surface = {}
     for n in modes:
-        e_fold = ev(fold, n)
-        if e_fold >= 0:
+        if stable(fold, n):
+            if not definite(fold, n):
+                surface[n] = _first_indefinite(path, definite, n, fold)
             continue
-        e_start = ev(0, n)
-        if e_start < 0:                 # unstable from the start: not an onset on this path
+        if not stable(0, n):            # unstable from the start: not an onset on this path
             result.unstable_at_start += (n,)
             continue
-        value = _crossing(path, ev, n, 0, fold, e_start, e_fold)
+        value = _crossing(path, ev, stable, n, 0, fold)
         if first is None or abs(value) < abs(first[1]):
             first = (n, value)
     if first:
         result.mode, result.load = first
+    if surface:
+        n = min(surface, key=lambda m: abs(surface[m][1]))
+        result.surface_mode, result.surface_load = n, surface[n]
     return result
+
+
+def _first_indefinite(path, definite, n, fold):
+    """(load at the last point where K_n is definite, load at the first where it is not),
+    bisected over the path up to the fold by Cholesky alone; (0, 0) if not definite at the start."""
+    if not definite(0, n):
+        return 0.0, 0.0
+    lo, hi = _bisect(lambda k: definite(k, n), 0, fold)
+    return float(path[lo].lam), float(path[hi].lam)
+
+
+def _bisect(holds, lo, hi):
+    """Adjacent path indices (lo, hi), ``holds`` true at lo and false at hi, bisected from such
+    a pair."""
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if holds(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo, hi
+
+
+def hidden_surface_modes(fm, u, modes, pressure=0.0):
+    """The modes n whose K_n at state u is indefinite although the eigenvalue nearest zero (the
+    frequency check's) is not negative: modes confined to the compressed face near the pole."""
+    return [n for n in modes
+            if not fm.is_stable(u, n, pressure) and fm.lowest_eigenvalue(u, n, pressure) >= 0]
 
 
 def onset(ps, pressure_helps=True):

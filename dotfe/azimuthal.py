@@ -274,12 +274,10 @@ class FourierModes:
         """Lowest omega^2 (rad^2/s^2, at the reference density) of K_n phi = omega^2 M_n phi on
         the free dofs: the squared frequency of mode n's slowest vibration, < 0 if unstable.
         ``extra``: a matrix added to K_n (the indenter's contact, ``asymmetric``)."""
-        Kn = self.stiffness(u0, n, pressure)
-        Kr = self.reduce(Kn if extra is None else Kn + extra, n)
+        Kr = self._reduced_stiffness(u0, n, pressure, extra)
         if n not in self._reduced_mass:
             self._reduced_mass[n] = self.reduce(self.mass(n), n)
         Mr = self._reduced_mass[n]
-        Kr = 0.5 * (Kr + Kr.T)
         # shift-invert with (K + SHIFT M)^-1 from a banded factorization (``linear``)
         shifted = self._band_layout(n).factorize(Kr + SHIFT * Mr)
         inverse = spla.LinearOperator(Kr.shape, matvec=shifted.solve, dtype=float)
@@ -287,6 +285,18 @@ class FourierModes:
         vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", OPinv=inverse, ncv=6,
                           return_eigenvectors=False)
         return float(vals[0])
+
+    def is_stable(self, u0, n, pressure=0.0, extra=None):
+        """Whether mode n is stable at u0 (its lowest omega^2 > 0): K_n positive definite, one
+        banded Cholesky instead of an eigen-solve (M_n is positive definite, so the two signs
+        agree: Sylvester's inertia)."""
+        return self._band_layout(n).positive_definite(
+            self._reduced_stiffness(u0, n, pressure, extra))
+
+    def _reduced_stiffness(self, u0, n, pressure, extra):
+        Kn = self.stiffness(u0, n, pressure)
+        Kr = self.reduce(Kn if extra is None else Kn + extra, n)
+        return 0.5 * (Kr + Kr.T)
 
     def _band_layout(self, n):
         """Mode n's free dofs numbered through the thickness first (by R, then Z)."""

@@ -75,6 +75,12 @@ class Characterization:
     # "reading", "pressure_kPa", "mode" (0: none before the fold), "load" (mT, kPa or mN; 0
     # where the mode is unstable from the path's start; None where mode is 0)}
     asymmetric_onsets: list = field(default_factory=list)
+    # modes confined to the compressed (concave) face near the pole, which the frequency check
+    # does not see (``asymmetric.PathStability.surface_mode``): the n with one at the ON state,
+    # and per path checked {"path", "pressure_kPa", "mode", "load": [last point without, first
+    # point with it] (mT, kPa or mN; [0, 0]: at the path's first state)}
+    surface_modes_on: list = field(default_factory=list)
+    surface_onsets: list = field(default_factory=list)
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
     retried: list = field(default_factory=list)   # steps that failed once and passed carefully
@@ -230,6 +236,8 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
     if freqs is not None:
         res.azimuthal_frequency_on_Hz = freqs
         res.wrinkled = wrinkled(freqs)
+        res.surface_modes_on = [n for n, f in zip(modes, freqs)
+                                if f >= 0 and not fm.is_stable(fab.u_on, n)]
 
     def check(path, snap, pressure_kPa):
         load, to_unit, digits, mode_key, value_key = _PATHS[path]
@@ -243,6 +251,11 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
         res.asymmetric_onsets.append({"path": path, "pressure_kPa": pressure_kPa, "mode": mode,
                                       "load": None if value is None else round(value * to_unit,
                                                                                digits)})
+        if ps.surface_mode is not None:
+            res.surface_onsets.append({"path": path, "pressure_kPa": pressure_kPa,
+                                       "mode": ps.surface_mode,
+                                       "load": [round(abs(v) * to_unit, digits)
+                                                for v in ps.surface_load]})
         if pressure_kPa == 0 and ps.asymmetric:     # the dP = 0 summary, as before the levels
             setattr(res, mode_key, ps.mode)
             setattr(res, value_key, round(abs(ps.load) * to_unit, digits))

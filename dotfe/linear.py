@@ -44,6 +44,11 @@ class BandLayout:
         """``Factorized`` of the free-dof block of a full-dof csr matrix K."""
         return Factorized(self, K)
 
+    def positive_definite(self, K):
+        """Whether the free-dof block of K is positive definite: its banded Cholesky, and no LU
+        where that fails (the sign of a stability check needs no eigen-solve)."""
+        return Factorized(self, K, sign_only=True).positive_definite
+
 
 @numba.njit(cache=True)
 def _half_width(indptr, indices, position, nb):
@@ -85,9 +90,10 @@ def _scatter(indptr, indices, data, position, nb, w, lu_storage, ab, K_be, K_ee)
 
 class Factorized:
     """A factorization of the free-dof tangent; ``solve`` takes and returns vectors (or columns)
-    in the problem's free-dof order. ``positive_definite`` says whether Cholesky succeeded."""
+    in the problem's free-dof order. ``positive_definite`` says whether Cholesky succeeded;
+    with ``sign_only`` a failed Cholesky is not followed by an LU (nothing to solve with)."""
 
-    def __init__(self, layout, K):
+    def __init__(self, layout, K, sign_only=False):
         self.layout = layout
         K = K.tocsr()
         nb, ne = layout.n_band, len(layout.border)
@@ -101,6 +107,8 @@ class Factorized:
         self.positive_definite = info == 0
         if self.positive_definite:
             self._band = ("cholesky", factor)
+        elif sign_only:
+            return
         else:
             ab = np.zeros((3 * w + 1, nb), order="F")
             _scatter(*csr, w, True, ab, np.zeros((nb, ne)), np.zeros((ne, ne)))

@@ -83,6 +83,28 @@ def _azimuthal_lines(r):
             drop = f", {100 * (1 - value / axi):.1f} % below the axisymmetric" if axi else ""
             lines.append(f"  {name}: ASYMMETRIC, mode n = {mode} goes unstable at {value:.1f} "
                          f"{unit}{drop} value (which is then an upper bound)")
+    return lines + _surface_lines(r)
+
+
+_PATH_UNITS = {"writing": ("writing ON->OFF", "mT"), "suction": ("suction", "kPa"),
+               "reading": ("reading (indenter)", "mN")}
+
+
+def _surface_lines(r):
+    """The modes confined to the concave face near the pole (dP = 0 paths), which the frequency
+    check does not see: reported, not taken as thresholds (their wavelength is the mesh's)."""
+    lines = []
+    if r.surface_modes_on:
+        lines.append(f"  concave face near the pole: UNSTABLE at the ON state in n = "
+                     f"{', '.join(map(str, r.surface_modes_on))} (a mode confined to the face)")
+    for o in r.surface_onsets:
+        if o["pressure_kPa"] != 0:
+            continue
+        name, unit = _PATH_UNITS[o["path"]]
+        lo, hi = o["load"]
+        where = "from its start" if hi == 0 else f"between {lo:.1f} and {hi:.1f} {unit}"
+        lines.append(f"  {name}: a mode n = {o['mode']} confined to the concave face near the "
+                     f"pole goes unstable {where} (surface instability; mesh-dependent)")
     return lines
 
 

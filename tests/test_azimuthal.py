@@ -214,3 +214,40 @@ def test_suction_path_is_checked_at_the_pressure_it_applies(default_dot):
     assert np.linalg.norm(r_minus[free]) < 1e-6 * np.linalg.norm(r_plus[free])
     ps = path_stability(default_dot, snap, "pressure", modes=(1,))
     assert ps.asymmetric and ps.mode == 1 and abs(ps.load) < abs(snap.critical_load)
+
+
+def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
+    """Under suction the concave (bottom) face at the pole is compressed past a surface
+    instability: K_n (n >= 2) turns indefinite by a mode confined to the first element at the
+    axis, far below zero, where the shift-invert solve for the eigenvalue nearest zero does not
+    look (it stays positive). The Cholesky sign check sees it (Sylvester's inertia), and
+    ``path_stability`` reports it apart from the snap's onset. Mesh study (t = 0.2 mm,
+    lambda = 0.15, elements through t 4 / 6 / 8: onset of n = 2 at 68.0-72.0 / 65.9-66.7 /
+    64.6-64.8 kPa, the smallest pole stretch there 0.514 / 0.553 / 0.555, ``/tmp``-style script
+    in issue 16's note)."""
+    from dotfe.asymmetric import path_stability
+    from dotfe.loading import critical_load
+    from dotfe.stability import min_pole_stretch, participation_ratio
+    from dotfe.fabrication import fabricate
+    fab = fabricate(DotDesign(thickness=0.2e-3), Material(), MeshSpec(4))   # aspect 1, not 2
+    snap = critical_load(fab, fab.u_on, "pressure")
+    ps = path_stability(fab, snap, "pressure", modes=(1, 2, 3))
+    assert ps.mode == 1                                 # the snap's own onset is n = 1
+    assert ps.surface_mode == 2
+    lo, hi = ps.surface_load
+    assert 0 < lo < hi <= snap.critical_load
+    k = next(i for i, p in enumerate(snap.path) if p.lam == hi)
+    u, dP = snap.path[k].u, -snap.path[k].lam
+    fm = FourierModes(fab.model)
+    assert not fm.is_stable(u, 2, dP) and fm.lowest_eigenvalue(u, 2, dP) > 0
+    Kr = fm._reduced_stiffness(u, 2, dP, None).tocsc()
+    row = abs(Kr).sum(axis=1).A1
+    below = float(np.min(Kr.diagonal() - (row - abs(Kr.diagonal()))))      # Gershgorin
+    mu, phi = spla.eigsh(Kr, k=1, sigma=below, which="LM")
+    assert mu[0] < 0
+    assert participation_ratio(phi[:, 0]) < 0.02
+    R, Z = fm._nodes[:, fm._kept[2]]
+    i = np.argmax(abs(phi[:, 0]))
+    t = fab.design.thickness
+    assert Z[i] == pytest.approx(-t / 2, abs=1e-3 * t) and R[i] < 0.3 * t   # bottom face, axis
+    assert min_pole_stretch(fab.model, u) < 0.6
