@@ -104,7 +104,7 @@ def _surface_lines(r):
         lo, hi = o["load"]
         where = "from its start" if hi == 0 else f"between {lo:.1f} and {hi:.1f} {unit}"
         lines.append(f"  {name}: a mode n = {o['mode']} confined to the concave face near the "
-                     f"pole goes unstable {where} (surface instability; mesh-dependent)")
+                     f"pole goes unstable {where} (mesh-dependent: reported, not a threshold)")
     return lines
 
 
