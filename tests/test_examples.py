@@ -58,3 +58,16 @@ def test_dot_3d_quick_snaps_both_remanences():
     assert out["h_mid_mm"] == pytest.approx(out["axisymmetric_h_mid_mm"], rel=0.05)
     for b in (out["critical_field_mT"][1.0], out["quadrant_critical_field_mT"]):
         assert 0 < b < out["axisymmetric_fold_mT"]
+
+
+@pytest.mark.slow
+def test_dot_3d_designs_quick_table():
+    """examples/dot_3d_designs.py run on its quick meshes for one design: the 3-D snap comes
+    below the axisymmetric fold (the 3-D path has every mode the axisymmetric one has, and
+    more), and suction at -0.45 P_cr lowers B_c in both models (it pulls the bump the way the
+    field pushes it)."""
+    [(_, d3, ax)] = _load("dot_3d_designs").main(quick=True, designs=((0.2, 0.15),))
+    assert 0 < d3["critical_field_mT"] < ax["B_c_fold_mT"]
+    assert d3["critical_field_assisted_mT"] < d3["critical_field_mT"]
+    assert ax["B_c_assisted_fold_mT"] < ax["B_c_fold_mT"]
+    assert d3["blocking_force_mN"] > 0
