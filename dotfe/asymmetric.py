@@ -15,6 +15,7 @@
   Cholesky does (Sylvester's inertia): such modes are reported apart (``surface_mode``), not
   taken as the snap's onset, since their wavelength is the mesh's.
 """
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -159,11 +160,13 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
             extra = contact[k]
         return path[k].u[:ndofs], pressure_of(path[k]), extra
 
+    @functools.cache
     def ev(k, n):
         """Lowest omega^2 of mode n at path point k."""
         u, p, extra = arguments(k)
         return fm.lowest_eigenvalue(u, n, p, extra)
 
+    @functools.cache
     def definite(k, n):
         u, p, extra = arguments(k)
         return fm.is_stable(u, n, p, extra)
@@ -177,11 +180,13 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
         return definite(k, n) or ev(k, n) >= 0
 
     result, first = PathStability(), None
-    surface = {}
+    surface = None                      # (n, (lo, hi) path indices) of the earliest so far
     for n in modes:
         if stable(fold, n):
-            if not definite(fold, n):
-                surface[n] = _first_indefinite(path, definite, n, fold)
+            # a face mode of n: searched only below the earliest one found (if any)
+            end = fold if surface is None else surface[1][0]
+            if (surface is None or surface[1][1] > 0) and not definite(end, n):
+                surface = (n, _first_indefinite(definite, n, end))
             continue
         if not stable(0, n):            # unstable from the start: not an onset on this path
             result.unstable_at_start += (n,)
@@ -192,18 +197,18 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
     if first:
         result.mode, result.load = first
     if surface:
-        n = min(surface, key=lambda m: abs(surface[m][1]))
-        result.surface_mode, result.surface_load = n, surface[n]
+        n, (lo, hi) = surface
+        result.surface_mode = n
+        result.surface_load = (0.0, 0.0) if hi == 0 else (float(path[lo].lam), float(path[hi].lam))
     return result
 
 
-def _first_indefinite(path, definite, n, fold):
-    """(load at the last point where K_n is definite, load at the first where it is not),
-    bisected over the path up to the fold by Cholesky alone; (0, 0) if not definite at the start."""
+def _first_indefinite(definite, n, end):
+    """Path indices (last where K_n is definite, first where it is not) below ``end``, where it
+    is not, bisected by Cholesky alone; (0, 0) where it is not definite at the start."""
     if not definite(0, n):
-        return 0.0, 0.0
-    lo, hi = _bisect(lambda k: definite(k, n), 0, fold)
-    return float(path[lo].lam), float(path[hi].lam)
+        return 0, 0
+    return _bisect(lambda k: definite(k, n), 0, end)
 
 
 def _bisect(holds, lo, hi):

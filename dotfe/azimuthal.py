@@ -127,6 +127,7 @@ class FourierModes:
         self._facet_pattern = CsrPattern(self.bottom.element_dofs, self.basis.N)
         self._facet_values = None
         self._last_state = (None, None)
+        self._last_reduced = (None, None)
 
     def _state(self, u0):
         """The axisymmetric F0 at the quadrature points and its two tangents (those of the last
@@ -294,9 +295,14 @@ class FourierModes:
             self._reduced_stiffness(u0, n, pressure, extra))
 
     def _reduced_stiffness(self, u0, n, pressure, extra):
-        Kn = self.stiffness(u0, n, pressure)
-        Kr = self.reduce(Kn if extra is None else Kn + extra, n)
-        return 0.5 * (Kr + Kr.T)
+        """K_n (plus ``extra``) on the free dofs, symmetrized; the last one is kept (a sign
+        check is often followed by the eigen-solve at the same state)."""
+        key = (u0.tobytes(), n, pressure, id(extra))
+        if self._last_reduced[0] != key:
+            Kn = self.stiffness(u0, n, pressure)
+            Kr = self.reduce(Kn if extra is None else Kn + extra, n)
+            self._last_reduced = (key, 0.5 * (Kr + Kr.T))
+        return self._last_reduced[1]
 
     def _band_layout(self, n):
         """Mode n's free dofs numbered through the thickness first (by R, then Z)."""

@@ -98,10 +98,10 @@ def _surface_lines(r):
         lines.append(f"  concave face near the pole: UNSTABLE at the ON state in n = "
                      f"{', '.join(map(str, r.surface_modes_on))} (a mode confined to the face)")
     for o in r.surface_onsets:
-        if o["pressure_kPa"] != 0:
-            continue
-        name, unit = _PATH_UNITS[o["path"]]
         lo, hi = o["load"]
+        if o["pressure_kPa"] != 0 or (hi == 0 and r.surface_modes_on):
+            continue                # dP = 0 only; a path from the ON state said once above
+        name, unit = _PATH_UNITS[o["path"]]
         where = "from its start" if hi == 0 else f"between {lo:.1f} and {hi:.1f} {unit}"
         lines.append(f"  {name}: a mode n = {o['mode']} confined to the concave face near the "
                      f"pole goes unstable {where} (mesh-dependent: reported, not a threshold)")
