@@ -251,3 +251,19 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
     t = fab.design.thickness
     assert Z[i] == pytest.approx(-t / 2, abs=1e-3 * t) and R[i] < 0.3 * t   # bottom face, axis
     assert min_pole_stretch(fab.model, u) < 0.6
+
+
+def test_a_thick_dot_at_rest_has_the_face_mode_the_frequencies_do_not_show():
+    """t = 0.325 mm, lambda = 0.175: the ON state's concave face is compressed to a smallest
+    stretch near 0.36, past where the face mode appears (about 0.53 at rest, 0.555 under
+    suction: the README's survey); every frequency is positive, yet K_2 is indefinite, and the
+    characterization says so (and keeps it through its JSON)."""
+    from dotfe.characterize import Characterization, characterize
+    res = characterize(DotDesign(thickness=0.325e-3, prestretch=0.175), Material(), MeshSpec(4),
+                       azimuthal_modes=3)
+    assert all(f > 0 for f in res.azimuthal_frequency_on_Hz) and not res.wrinkled
+    assert 2 in res.surface_modes_on and 1 not in res.surface_modes_on
+    assert res.pole_stretch_min_on < 0.45
+    again = Characterization.from_dict(res.to_dict())
+    assert again.surface_modes_on == res.surface_modes_on
+    assert again.surface_onsets == res.surface_onsets
