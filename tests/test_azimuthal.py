@@ -222,9 +222,9 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
     axis, far below zero, where the shift-invert solve for the eigenvalue nearest zero does not
     look (it stays positive). The Cholesky sign check sees it (Sylvester's inertia), and
     ``path_stability`` reports it apart from the snap's onset. Mesh study (t = 0.2 mm,
-    lambda = 0.15, elements through t 4 / 6 / 8: onset of n = 2 at 68.0-72.0 / 65.9-66.7 /
-    64.6-64.8 kPa, the smallest pole stretch there 0.514 / 0.553 / 0.555, ``/tmp``-style script
-    in issue 16's note)."""
+    lambda = 0.15, elements through t 4 / 6 / 8 / 12: onset of n = 2 at 68.0-72.0 / 65.9-66.7 /
+    64.6-64.8 / 63.3-63.5 kPa, the smallest pole stretch there 0.514 / 0.553 / 0.555 / 0.475;
+    issue 16's note)."""
     from dotfe.asymmetric import path_stability
     from dotfe.loading import critical_load
     from dotfe.stability import min_pole_stretch, participation_ratio
@@ -255,8 +255,8 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
 
 def test_a_thick_dot_at_rest_has_the_face_mode_the_frequencies_do_not_show():
     """t = 0.325 mm, lambda = 0.175: the ON state's concave face is compressed to a smallest
-    stretch near 0.36, past where the face mode appears (about 0.53 at rest, 0.555 under
-    suction: the README's survey); every frequency is positive, yet K_2 is indefinite, and the
+    stretch near 0.36, past where the face mode appears at rest on the production
+    mesh (between 0.51 and 0.55: the README's survey); every frequency is positive, yet K_2 is indefinite, and the
     characterization says so (and keeps it through its JSON)."""
     from dotfe.characterize import Characterization, characterize
     res = characterize(DotDesign(thickness=0.325e-3, prestretch=0.175), Material(), MeshSpec(4),
