@@ -15,6 +15,11 @@ is read from saved ``braille-sim dot3d --json`` outputs by default:
 (P = -0.45 x the axisymmetric P_cr in kPa, which the table prints.) ``--plot DIR`` writes
 dot3d_designs.png: each design's B_c at dP = 0 in 3-D against the axisymmetric fold and the
 Fourier onset. The measured table is in issue 16's closing note and the README.
+
+Measured (2-core x86_64 VM, PARDISO, 2026-12-19; 3-D vs the first Fourier onset at dP = 0):
+(0.175, 0.15) 580.9 mT vs 579.1 (n = 1); (0.2, 0.15) 569.7 vs 550.3 (n = 1); (0.15, 0.175)
+609.7 vs 612.3 (n = 2; the 3-D relaxation stops short of the dimple); (0.1, 0.15) 279.7 mT
+(short of the dimple) where the Fourier check finds no onset before the 505.9 mT fold.
 """
 import argparse
 import dataclasses
@@ -95,9 +100,14 @@ def plot(out, rows):
     fig, ax = plt.subplots(figsize=(6.5, 4))
     x = range(len(rows))
     ax.plot(x, [ax_["B_c_fold_mT"] for _, _, ax_ in rows], "s", label="axisymmetric fold")
-    ax.plot(x, [ax_["B_c_onset_mT"] for _, _, ax_ in rows], "^", label="Fourier onset (n = 1)")
-    ax.plot(x, [d3["critical_field_mT"] for _, d3, _ in rows], "o",
-            label="3-D, quadrants, tilt 1 deg")
+    ax.plot(x, [ax_["B_c_onset_mT"] or float("nan") for _, _, ax_ in rows], "^",
+            label="Fourier check: first onset")
+    for snapped, style, label in ((True, "o", "3-D, quadrants, tilt 1 deg: snaps to the dimple"),
+                                  (False, "o", "3-D: loses the state, not to the dimple")):
+        pts = [(i, d3["critical_field_mT"]) for i, (_, d3, _) in enumerate(rows)
+               if bool(d3["snapped"]) == snapped]
+        if pts:
+            ax.plot(*zip(*pts), style, color="C2", mfc="C2" if snapped else "none", label=label)
     ax.axhline(500, color="grey", ls=":", label="paper: B_c < 500 mT")
     ax.set_xticks(list(x), [f"t {k[0]:g}\nlambda {k[1]:g}" for k, _, _ in rows])
     ax.set_ylabel("B_c ON -> OFF at dP = 0 (mT)")
