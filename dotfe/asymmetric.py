@@ -94,8 +94,8 @@ class PathStability:
     load: float = None               # the load (T, Pa or N) where its eigenvalue crosses zero
     unstable_at_start: tuple = ()    # modes already unstable at the path's first state
     # a mode confined to the compressed face near the pole: K_n indefinite far below zero while
-    # the eigenvalue nearest zero is not negative (``FourierModes.is_stable``); the first such n
-    # along the path and the loads of the last path point without it and the first with it
+    # the eigenvalue nearest zero is not negative (``FourierModes.stiffness_positive_definite``);
+    # the first such n along the path and the loads of the last path point without it and the first with it
     # (0, 0 where the path's first state has it already). Not an onset of the snap: reported.
     surface_mode: int = None
     surface_load: tuple = None
@@ -168,25 +168,22 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
 
     @functools.cache
     def definite(k, n):
+        """Whether K_n at path point k is positive definite (one Cholesky)."""
         u, p, extra = arguments(k)
-        return fm.is_stable(u, n, p, extra)
+        return fm.stiffness_positive_definite(u, n, p, extra)
 
     def stable(k, n):
         """Whether mode n's eigenvalue nearest zero is >= 0 at point k: a positive definite K_n
         says so by one Cholesky; only where that fails is the eigenvalue solved for, since a
         mode confined to the pole's compressed face can make K_n indefinite far below zero,
         where the shift-invert solve (and so this check) does not look (``FourierModes``)."""
-        u, p, extra = arguments(k)
         return definite(k, n) or ev(k, n) >= 0
 
-    result, first = PathStability(), None
-    surface = None                      # (n, (lo, hi) path indices) of the earliest so far
+    result, first, face_candidates = PathStability(), None, []
     for n in modes:
         if stable(fold, n):
-            # a face mode of n: searched only below the earliest one found (if any)
-            end = fold if surface is None else surface[1][0]
-            if (surface is None or surface[1][1] > 0) and not definite(end, n):
-                surface = (n, _first_indefinite(definite, n, end))
+            if not definite(fold, n):       # stable, yet K_n indefinite: a face mode
+                face_candidates.append(n)
             continue
         if not stable(0, n):            # unstable from the start: not an onset on this path
             result.unstable_at_start += (n,)
@@ -196,11 +193,23 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
             first = (n, value)
     if first:
         result.mode, result.load = first
-    if surface:
-        n, (lo, hi) = surface
+    _earliest_face_mode(result, path, definite, face_candidates, fold)
+    return result
+
+
+def _earliest_face_mode(result, path, definite, modes, fold):
+    """Set ``result.surface_mode`` and ``surface_load`` from the earliest face mode of
+    ``modes`` (each indefinite at the fold): each n is searched only below the earliest found so
+    far, the lower n kept on a tie. Like the onsets, it assumes K_n stays indefinite once it is."""
+    best = None                                  # (n, lo, hi): path indices
+    for n in modes:
+        if best is not None and (best[2] == 0 or definite(best[1], n)):
+            continue                             # not earlier than the one found
+        best = (n, *_first_indefinite(definite, n, fold if best is None else best[1]))
+    if best:
+        n, lo, hi = best
         result.surface_mode = n
         result.surface_load = (0.0, 0.0) if hi == 0 else (float(path[lo].lam), float(path[hi].lam))
-    return result
 
 
 def _first_indefinite(definite, n, end):
@@ -223,11 +232,12 @@ def _bisect(holds, lo, hi):
     return lo, hi
 
 
-def hidden_surface_modes(fm, u, modes, pressure=0.0):
-    """The modes n whose K_n at state u is indefinite although the eigenvalue nearest zero (the
-    frequency check's) is not negative: modes confined to the compressed face near the pole."""
-    return [n for n in modes
-            if not fm.is_stable(u, n, pressure) and fm.lowest_eigenvalue(u, n, pressure) >= 0]
+def face_modes_at_rest(fm, u_on, modes, frequencies):
+    """The n of ``modes`` whose K_n at the ON state is indefinite although their frequency (the
+    eigenvalue nearest zero, ``on_state_frequencies``) is not negative: modes confined to the
+    compressed concave face near the pole."""
+    return [n for n, f in zip(modes, frequencies)
+            if f >= 0 and not fm.stiffness_positive_definite(u_on, n)]
 
 
 def onset(ps, pressure_helps=True):

@@ -127,7 +127,7 @@ class FourierModes:
         self._facet_pattern = CsrPattern(self.bottom.element_dofs, self.basis.N)
         self._facet_values = None
         self._last_state = (None, None)
-        self._last_reduced = (None, None)
+        self._last_reduced = (None, None, None)
 
     def _state(self, u0):
         """The axisymmetric F0 at the quadrature points and its two tangents (those of the last
@@ -272,9 +272,11 @@ class FourierModes:
         return self._mass[key]
 
     def lowest_eigenvalue(self, u0, n, pressure=0.0, extra=None):
-        """Lowest omega^2 (rad^2/s^2, at the reference density) of K_n phi = omega^2 M_n phi on
-        the free dofs: the squared frequency of mode n's slowest vibration, < 0 if unstable.
-        ``extra``: a matrix added to K_n (the indenter's contact, ``asymmetric``)."""
+        """The omega^2 (rad^2/s^2, at the reference density) of K_n phi = omega^2 M_n phi on the
+        free dofs nearest -SHIFT: the squared frequency of mode n's slowest vibration, < 0 if
+        unstable; the lowest one unless another lies far below zero (a mode confined to a few
+        elements, which ``stiffness_positive_definite`` sees). ``extra``: a matrix added to K_n
+        (the indenter's contact, ``asymmetric``)."""
         Kr = self._reduced_stiffness(u0, n, pressure, extra)
         if n not in self._reduced_mass:
             self._reduced_mass[n] = self.reduce(self.mass(n), n)
@@ -287,22 +289,25 @@ class FourierModes:
                           return_eigenvectors=False)
         return float(vals[0])
 
-    def is_stable(self, u0, n, pressure=0.0, extra=None):
-        """Whether mode n is stable at u0 (its lowest omega^2 > 0): K_n positive definite, one
-        banded Cholesky instead of an eigen-solve (M_n is positive definite, so the two signs
-        agree: Sylvester's inertia)."""
+    def stiffness_positive_definite(self, u0, n, pressure=0.0, extra=None):
+        """Whether K_n (plus ``extra``) is positive definite at u0, i.e. every omega^2 of mode n
+        is > 0 (M_n is positive definite: Sylvester's inertia): one banded Cholesky, no
+        eigen-solve. Where it is not, the omega^2 below zero may lie far below the one
+        ``lowest_eigenvalue`` finds."""
         return self._band_layout(n).positive_definite(
             self._reduced_stiffness(u0, n, pressure, extra))
 
     def _reduced_stiffness(self, u0, n, pressure, extra):
         """K_n (plus ``extra``) on the free dofs, symmetrized; the last one is kept (a sign
         check is often followed by the eigen-solve at the same state)."""
-        key = (u0.tobytes(), n, pressure, id(extra))
-        if self._last_reduced[0] != key:
+        key, kept_extra, Kr = self._last_reduced
+        if key != (u0.tobytes(), n, pressure) or kept_extra is not extra:
             Kn = self.stiffness(u0, n, pressure)
             Kr = self.reduce(Kn if extra is None else Kn + extra, n)
-            self._last_reduced = (key, 0.5 * (Kr + Kr.T))
-        return self._last_reduced[1]
+            Kr = 0.5 * (Kr + Kr.T)
+            # ``extra`` itself is kept, so the identity test cannot match a later matrix
+            self._last_reduced = ((u0.tobytes(), n, pressure), extra, Kr)
+        return Kr
 
     def _band_layout(self, n):
         """Mode n's free dofs numbered through the thickness first (by R, then Z)."""

@@ -11,7 +11,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dotfe.asymmetric import onset, on_state_frequencies, path_stability, wrinkled
+from dotfe.asymmetric import (face_modes_at_rest, onset, on_state_frequencies,
+                               path_stability, wrinkled)
 from dotfe.azimuthal import FourierModes
 from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
@@ -79,7 +80,7 @@ class Characterization:
     # does not see (``asymmetric.PathStability.surface_mode``): the n with one at the ON state,
     # and per path checked {"path", "pressure_kPa", "mode", "load": [last point without, first
     # point with it] (mT, kPa or mN; [0, 0]: at the path's first state)}
-    surface_modes_on: list = field(default_factory=list)
+    surface_modes_on: list = None            # None: not checked
     surface_onsets: list = field(default_factory=list)
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
@@ -236,8 +237,8 @@ def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
     if freqs is not None:
         res.azimuthal_frequency_on_Hz = freqs
         res.wrinkled = wrinkled(freqs)
-        res.surface_modes_on = [n for n, f in zip(modes, freqs)
-                                if f >= 0 and not fm.is_stable(fab.u_on, n)]
+        res.surface_modes_on = run("concave-face modes of the ON state", face_modes_at_rest,
+                                   fm, fab.u_on, modes, freqs)
 
     def check(path, snap, pressure_kPa):
         load, to_unit, digits, mode_key, value_key = _PATHS[path]

@@ -108,6 +108,7 @@ class Factorized:
         if self.positive_definite:
             self._band = ("cholesky", factor)
         elif sign_only:
+            self._band = None            # nothing to solve with
             return
         else:
             ab = np.zeros((3 * w + 1, nb), order="F")

@@ -68,7 +68,8 @@ def _azimuthal_lines(r):
     lines = [f"  ON state, lowest frequency per azimuthal mode n (kHz; < 0 unstable): {freqs}",
              "  " + ("WRINKLED: a mode n >= 1 is unstable at the fabricated state" if r.wrinkled
                      else "smooth shell: stable against n = 1.."
-                     f"{r.azimuthal_modes} (OFF is its mirror)")]
+                     f"{r.azimuthal_modes} (OFF is its mirror)"
+                     + (" but for the concave face (below)" if r.surface_modes_on else ""))]
     for name, mode, value, unit, axi in (
             ("writing ON->OFF", r.asymmetric_mode_writing, r.critical_field_asymmetric_mT, "mT",
              r.critical_field_mT),
@@ -99,8 +100,8 @@ def _surface_lines(r):
                      f"{', '.join(map(str, r.surface_modes_on))} (a mode confined to the face)")
     for o in r.surface_onsets:
         lo, hi = o["load"]
-        if o["pressure_kPa"] != 0 or (hi == 0 and r.surface_modes_on):
-            continue                # dP = 0 only; a path from the ON state said once above
+        if o["pressure_kPa"] != 0 or (hi == 0 and o["mode"] in (r.surface_modes_on or ())):
+            continue                # dP = 0 only; a face mode of the ON state said once above
         name, unit = _PATH_UNITS[o["path"]]
         where = "from its start" if hi == 0 else f"between {lo:.1f} and {hi:.1f} {unit}"
         lines.append(f"  {name}: a mode n = {o['mode']} confined to the concave face near the "

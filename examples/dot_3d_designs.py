@@ -5,10 +5,11 @@ For (t, lambda) = (0.1, 0.15), (0.175, 0.15), (0.2, 0.15), (0.15, 0.175) at D = 
 27-node hexes, half model; ``dotfe.solid3d.characterize``) and the axisymmetric
 characterization on its production mesh: h, B_c ON -> OFF at dP = 0 and at dP = -0.45 P_cr (the
 axisymmetric P_cr: the 3-D P_cr is not validated), P_cr and F, with the axisymmetric fold and the
-first Fourier onset beside each 3-D number. A 3-D run takes 25-45 minutes here, so the 3-D side
+first Fourier onset beside each 3-D number. A 3-D run takes 22-42 minutes here, so the 3-D side
 is read from saved ``braille-sim dot3d --json`` outputs by default:
 
-    braille-sim dot3d --thickness-mm T --prestretch L --assist-pressure-kPa P --json > DIR/d3_T_L.json
+    braille-sim dot3d --thickness-mm T --prestretch L --assist-pressure-kPa P --json \
+        > DIR/d3_T_L.json
     OMP_NUM_THREADS=1 python examples/dot_3d_designs.py --from DIR [--plot DIR]
     OMP_NUM_THREADS=1 python examples/dot_3d_designs.py --run [--quick]    # computes them (hours)
 
@@ -74,7 +75,8 @@ def _row(t_mm, lam, d3, ax):
     return [f"t = {t_mm:g} mm, lambda = {lam:g} (3-D mesh {d3['mesh'].split(',')[0]})",
             f"  h mid / top      {d3['height_mid_mm']:.4f} / {d3['height_top_mm']:.4f} mm  "
             f"axisymmetric {ax['h_mid_mm']:.4f} / {ax['h_top_mm']:.4f}  "
-            f"({_pct(d3['height_mid_mm'], ax['h_mid_mm'])} / {_pct(d3['height_top_mm'], ax['h_top_mm'])})",
+            f"({_pct(d3['height_mid_mm'], ax['h_mid_mm'])} / "
+            f"{_pct(d3['height_top_mm'], ax['h_top_mm'])})",
             f"  B_c dP = 0       {d3['critical_field_mT']:.1f} mT  fold {ax['B_c_fold_mT']:.1f} "
             f"({_pct(d3['critical_field_mT'], ax['B_c_fold_mT'])}), Fourier onset "
             f"{_num(ax['B_c_onset_mT'])} ({_pct(d3['critical_field_mT'], ax['B_c_onset_mT'])})",
@@ -86,7 +88,8 @@ def _row(t_mm, lam, d3, ax):
             f"({_pct(d3.get('critical_field_assisted_mT'), ax['B_c_assisted_onset_mT'])})",
             f"  P_cr             {d3.get('critical_pressure_kPa') or float('nan'):.2f} kPa "
             f"(path fold {d3.get('pressure_fold_kPa') or float('nan'):.2f})  fold "
-            f"{ax['P_cr_fold_kPa']:.2f}, onset {_num(ax['P_cr_onset_kPa'], 2)}  (3-D not validated)",
+            f"{ax['P_cr_fold_kPa']:.2f}, onset {_num(ax['P_cr_onset_kPa'], 2)}  "
+            "(3-D not validated)",
             f"  F                {d3.get('blocking_force_mN') or float('nan'):.2f} mN  "
             f"axisymmetric {ax['F_mN']:.2f} ({_pct(d3.get('blocking_force_mN'), ax['F_mN'])})"]
 

@@ -234,12 +234,12 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
     ps = path_stability(fab, snap, "pressure", modes=(1, 2, 3))
     assert ps.mode == 1                                 # the snap's own onset is n = 1
     assert ps.surface_mode == 2
-    lo, hi = ps.surface_load
-    assert 0 < lo < hi <= snap.critical_load
+    lo, hi = ps.surface_load                    # this mesh's bracket, in the mesh study below
+    assert lo == pytest.approx(68.0e3, rel=1e-2) and hi == pytest.approx(72.0e3, rel=1e-2)
     k = next(i for i, p in enumerate(snap.path) if p.lam == hi)
     u, dP = snap.path[k].u, -snap.path[k].lam
     fm = FourierModes(fab.model)
-    assert not fm.is_stable(u, 2, dP) and fm.lowest_eigenvalue(u, 2, dP) > 0
+    assert not fm.stiffness_positive_definite(u, 2, dP) and fm.lowest_eigenvalue(u, 2, dP) > 0
     Kr = fm._reduced_stiffness(u, 2, dP, None).tocsc()
     row = abs(Kr).sum(axis=1).A1
     below = float(np.min(Kr.diagonal() - (row - abs(Kr.diagonal()))))      # Gershgorin
@@ -254,16 +254,34 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
 
 
 def test_a_thick_dot_at_rest_has_the_face_mode_the_frequencies_do_not_show():
-    """t = 0.325 mm, lambda = 0.175: the ON state's concave face is compressed to a smallest
-    stretch near 0.36, past where the face mode appears at rest on the production
-    mesh (between 0.51 and 0.55: the README's survey); every frequency is positive, yet K_2 is indefinite, and the
-    characterization says so (and keeps it through its JSON)."""
+    """t = 0.325 mm, lambda = 0.175 (a coarse mesh, 4 elements through t): the ON state's
+    concave face is compressed to a smallest stretch near 0.36, past where the face mode appears
+    at rest on the production mesh (between 0.51 and 0.55: the README's survey); every frequency
+    is positive, yet K_2 is indefinite, and the characterization says so, through its JSON."""
+    import json
     from dotfe.characterize import Characterization, characterize
     res = characterize(DotDesign(thickness=0.325e-3, prestretch=0.175), Material(), MeshSpec(4),
                        azimuthal_modes=3)
     assert all(f > 0 for f in res.azimuthal_frequency_on_Hz) and not res.wrinkled
     assert 2 in res.surface_modes_on and 1 not in res.surface_modes_on
     assert res.pole_stretch_min_on < 0.45
-    again = Characterization.from_dict(res.to_dict())
+    writing = [o for o in res.surface_onsets if o["path"] == "writing"]
+    assert writing and writing[0]["load"] == [0, 0]          # from the ON state on
+    again = Characterization.from_dict(json.loads(json.dumps(res.to_dict())))
     assert again.surface_modes_on == res.surface_modes_on
     assert again.surface_onsets == res.surface_onsets
+
+
+@pytest.mark.parametrize("load", ["pressure", "field"])
+def test_the_sign_check_finds_the_onsets_the_eigen_solves_find(default_dot, monkeypatch, load):
+    """The Cholesky sign check only saves eigen-solves: with it disabled (every point then
+    decided by the eigenvalue nearest zero, as before it), the onsets are the same."""
+    from dotfe.asymmetric import path_stability
+    from dotfe.loading import critical_load
+    snap = critical_load(default_dot, default_dot.u_on, load)
+    fast = path_stability(default_dot, snap, load, modes=(1, 2, 3))
+    monkeypatch.setattr(FourierModes, "stiffness_positive_definite", lambda *a, **k: False)
+    slow = path_stability(default_dot, snap, load, modes=(1, 2, 3))
+    assert fast.mode is not None                                # an onset to compare
+    assert (fast.mode, fast.unstable_at_start) == (slow.mode, slow.unstable_at_start)
+    assert fast.load == pytest.approx(slow.load, rel=1e-7)

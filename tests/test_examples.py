@@ -1,4 +1,5 @@
 """Each example is imported and run, and one number it computes is checked (as scikit-fem does)."""
+import json
 import importlib.util
 from pathlib import Path
 
@@ -71,3 +72,23 @@ def test_dot_3d_designs_quick_table():
     assert d3["critical_field_assisted_mT"] < d3["critical_field_mT"]
     assert ax["B_c_assisted_fold_mT"] < ax["B_c_fold_mT"]
     assert d3["blocking_force_mN"] > 0
+
+
+def test_dot_3d_designs_reads_saved_runs(tmp_path, monkeypatch):
+    """The table from saved ``dot3d --json`` runs (the default way, a 3-D run taking half an
+    hour): the file named by the design is read, and each row's percentages are the 3-D value
+    against the axisymmetric ones (here a 10 % lower B_c against the fold)."""
+    m = _load("dot_3d_designs")
+    saved = {"mesh": "48 around x 10 ring x 3 through t", "height_mid_mm": 0.45,
+             "height_top_mm": 0.42, "critical_field_mT": 540.0, "snapped": True,
+             "critical_field_assisted_mT": 290.0, "critical_pressure_kPa": 60.0,
+             "pressure_fold_kPa": 61.0, "blocking_force_mN": 59.0}
+    (tmp_path / "d3_0.2_0.15.json").write_text(json.dumps(saved))
+    axi = {"h_mid_mm": 0.45, "h_top_mm": 0.42, "B_c_fold_mT": 600.0, "B_c_onset_mT": 540.0,
+           "assist_kPa": -32.7, "B_c_assisted_fold_mT": 380.0, "B_c_assisted_onset_mT": 270.0,
+           "P_cr_fold_kPa": 72.7, "P_cr_onset_kPa": 65.3, "F_mN": 60.0}
+    monkeypatch.setattr(m, "axisymmetric", lambda t, lam, quick=False: axi)
+    [(design, d3, _)] = m.main(source=tmp_path, designs=((0.2, 0.15),))
+    assert design == (0.2, 0.15) and d3 == saved
+    text = "\n".join(m._row(0.2, 0.15, d3, axi))
+    assert "fold 600.0 (-10.0 %)" in text and "Fourier onset 540.0 (+0.0 %)" in text
