@@ -27,8 +27,11 @@ law of an unstable-symmetric bifurcation: 3.1, 4.7, 7.5, 11.9 mT, x 1.59 per dou
 2^(2/3) = 1.587); quadrant remanence at 1 deg 569.7 mT (0.9 % below the radial one: the n = 4
 harmonic's share). Axisymmetric fold 691.9 mT, Fourier n = 1 onset 550.3 mT. Through the
 thickness the 3-D snap still converges: 4 cells through t (35,235 unknowns) give 555.3 mT at
-1 deg (2 cells, 32 x 6: loss of stability at 641 mT). Fabrication 290-560 s, one writing ramp
-170-520 s (the machine's load varied 3-7 on 2 cores).
+1 deg (2 cells, 32 x 6: loss of stability at 641 mT). Radially and around it is converged
+(2026-12-19, quadrants, 1 deg, `braille-sim dot3d --mesh-3d ... --no-pressure --no-indenter`):
+48 x 10 x 3 569.7 mT, 48 x 14 x 3 (35,637 unknowns) 568.75 (-0.16 %), 64 x 10 x 3 (39,081)
+569.7 (0.0 %), h within 0.04 %; through t it is not (3 -> 4 cells: -3.4 %). Fabrication
+290-560 s, one writing ramp 170-520 s (the machine's load varied 3-7 on 2 cores).
 
 Stage 4 (--loads), same production mesh, radial remanence unless named, load average 5-7:
 blocking force 59.43 mN against the axisymmetric 60.49 (-1.75 %), peak at 0.21 mm of travel
