@@ -127,7 +127,7 @@ class FourierModes:
         self._facet_pattern = CsrPattern(self.bottom.element_dofs, self.basis.N)
         self._facet_values = None
         self._last_state = (None, None)
-        self._last_reduced = (None, None, None)
+        self._last_reduced = (None, {})     # the last state's K_n, by (n, pressure)
 
     def _state(self, u0):
         """The axisymmetric F0 at the quadrature points and its two tangents (those of the last
@@ -298,15 +298,20 @@ class FourierModes:
             self._reduced_stiffness(u0, n, pressure, extra))
 
     def _reduced_stiffness(self, u0, n, pressure, extra):
-        """K_n (plus ``extra``) on the free dofs, symmetrized; the last one is kept (a sign
-        check is often followed by the eigen-solve at the same state)."""
-        key, kept_extra, Kr = self._last_reduced
-        if key != (u0.tobytes(), n, pressure) or kept_extra is not extra:
+        """K_n (plus ``extra``) on the free dofs, symmetrized; those of the last state are kept
+        (a sign check is followed by the eigen-solve at the same state, and the ON state's
+        frequencies by its face-mode check)."""
+        state, kept = self._last_reduced
+        if state != u0.tobytes():
+            state, kept = u0.tobytes(), {}
+            self._last_reduced = (state, kept)
+        kept_extra, Kr = kept.get((n, pressure), (None, None))
+        if Kr is None or kept_extra is not extra:
             Kn = self.stiffness(u0, n, pressure)
             Kr = self.reduce(Kn if extra is None else Kn + extra, n)
             Kr = 0.5 * (Kr + Kr.T)
             # ``extra`` itself is kept, so the identity test cannot match a later matrix
-            self._last_reduced = ((u0.tobytes(), n, pressure), extra, Kr)
+            kept[(n, pressure)] = (extra, Kr)
         return Kr
 
     def _band_layout(self, n):

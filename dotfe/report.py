@@ -70,13 +70,14 @@ def _azimuthal_lines(r):
                      else "smooth shell: stable against n = 1.."
                      f"{r.azimuthal_modes} (OFF is its mirror)"
                      + (" but for the concave face (below)" if r.surface_modes_on else ""))]
-    for name, mode, value, unit, axi in (
-            ("writing ON->OFF", r.asymmetric_mode_writing, r.critical_field_asymmetric_mT, "mT",
+    for path, mode, value, axi in (
+            ("writing", r.asymmetric_mode_writing, r.critical_field_asymmetric_mT,
              r.critical_field_mT),
-            ("suction", r.asymmetric_mode_pressure, r.critical_pressure_asymmetric_kPa, "kPa",
+            ("suction", r.asymmetric_mode_pressure, r.critical_pressure_asymmetric_kPa,
              r.critical_pressure_kPa),
-            ("reading (indenter)", r.asymmetric_mode_reading, r.blocking_force_asymmetric_mN,
-             "mN", r.blocking_force_mN)):
+            ("reading", r.asymmetric_mode_reading, r.blocking_force_asymmetric_mN,
+             r.blocking_force_mN)):
+        name, unit = _PATH_UNITS[path]
         if mode is None:
             lines.append(f"  {name}: axisymmetric up to its fold (no n = 1..{r.azimuthal_modes}"
                          " goes unstable first)")
