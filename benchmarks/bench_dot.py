@@ -6,7 +6,7 @@ eigen-solves; then optional pressure sweeps. Step times are CPU times of this on
 process (the machine is shared: wall times vary with its load; the wall total is printed too).
 Run on one core:
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bench_dot.py [--thickness-mm 0.2]
-        [--prestretch 0.15] [--modes 8] [--surface-record] [--sweep-levels 0]
+        [--prestretch 0.15] [--modes 8] [--workers] [--surface-record] [--sweep-levels 0]
 The counts come from wrapping the solver's entry points here, so the library carries no
 instrumentation; a factorization is one Cholesky or LU of a free-dof tangent, those inside an
 eigen-solve not included.
@@ -93,6 +93,14 @@ def _surface_record(design, material, mesh):
           f"cpu s, {time.perf_counter() - w0:.2f} s wall")
 
 
+def _workers(design, material, mesh, modes):
+    """The whole characterize() on one process and on two (the steps after fabrication forked,
+    ``dotfe.forked``): wall times, as ``braille-sim dot`` prints them."""
+    for workers in (1, 2):
+        r = characterize(design, material, mesh, azimuthal_modes=modes, workers=workers)
+        print(f"  {f'characterize(), {workers} worker(s), wall':<34} {r.wall_seconds:7.2f} s")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--thickness-mm", type=float, default=0.2)
@@ -102,6 +110,8 @@ def main():
     ap.add_argument("--off-to-on", action="store_true",
                     help="also trace OFF -> ON at dP = 0 (before issue 15's last step the "
                          "characterization did; it is ON -> OFF's mirror image)")
+    ap.add_argument("--workers", action="store_true",
+                    help="also time the whole characterize() on 1 and on 2 processes")
     ap.add_argument("--surface-record", action="store_true",
                     help="also time one design as a surface build computes it (its pressure "
                          "levels and the Fourier check at each)")
@@ -142,6 +152,8 @@ def main():
     print(f"  ({fab.model.ndofs} dofs)")
     _table()
     print(f"  {'full characterization, wall':<34} {time.perf_counter() - t0:7.2f} s")
+    if args.workers:
+        _workers(design, material, mesh, args.modes)
     if args.surface_record:
         _surface_record(design, material, mesh)
     n = args.sweep_levels

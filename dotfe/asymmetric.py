@@ -5,17 +5,19 @@
   fabricated state means the plate wrinkles instead of forming a smooth shell.
 - Writing, suction and reading paths: along the axisymmetric path up to its limit point, the
   first state at which some n >= 1 goes unstable. The critical load is then where that mode's
-  eigenvalue crosses zero (linear between path points) and the axisymmetric value is only an
-  upper bound. A path is checked at its fold (the point of largest load) first; only a mode
-  found unstable there is searched for by bisection over the path (eigenvalues fall
-  monotonically along a loading path; where they do not, an earlier crossing could be missed).
-- The concave face near the pole, compressed past a surface instability, can make K_n (n >= 2)
-  indefinite by a mode confined to the first element at the axis, with an eigenvalue far below
-  zero that the shift-invert solve for the one nearest zero does not see. The sign of a
-  Cholesky does (Sylvester's inertia): such modes are reported apart (``surface_mode``), not
-  taken as the snap's onset, since their wavelength is the mesh's.
+  eigenvalue crosses zero (located on states solved between path points) and the axisymmetric
+  value is only an upper bound. Each n is checked at the fold (the point of largest load)
+  first, by the sign of a Cholesky of K_n (M_n is positive definite, so by Sylvester's inertia
+  K_n is positive definite exactly when every omega^2 > 0); only where K_n is indefinite there
+  is the first indefinite path point bisected for (K_n is taken to stay indefinite once it is).
+- There the eigenvalue nearest zero tells what turned it: negative, the mode itself has just
+  crossed zero (an onset); not negative, the negative eigenvalue lies far below zero, a mode
+  confined to the first element at the axis of the compressed concave face, which the
+  shift-invert solve for the eigenvalue nearest zero does not see. Such face modes are reported
+  apart (``surface_mode``), not taken as the snap's onset, since their wavelength is the mesh's;
+  past one, the eigenvalue nearest zero is no longer n's own (a grown negative eigenvalue of
+  the mode itself can hide behind a positive one as well), so n is not followed further.
 """
-import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,8 +27,16 @@ from dotfe.azimuthal import FourierModes
 from dotfe.continuation import ContinuationFailure, step_parameter
 from dotfe.fabrication import _elastic, clamped_problem
 from dotfe.reading import _Indenter
+from dotfe.stability import participation_ratio
 
 DEFAULT_MODES = tuple(range(1, 9))
+# A Fourier mode confined to the first element at the axis of the concave face has a
+# participation ratio of 0.003-0.006 (measured at t = 0.2, lambda = 0.15 and t = 0.325,
+# lambda = 0.2); the least spread onset of a mode that spans the shell measured so far, 0.014
+# (n = 1 under suction at t = 0.275, lambda = 0.175; 0.27-0.29 at t = 0.2). Below this, a
+# mode is the face's: reported, not an onset (a lower bar than the axisymmetric folds' 0.05,
+# so that such an onset counts: the device is judged on the lower threshold)
+FACE_MODE_PARTICIPATION = 0.01
 
 
 def wrinkled(lowest):
@@ -127,97 +137,184 @@ def contact_stiffness(fm, indenter, U):
     return sp.coo_matrix((vals, (rows, cols)), shape=(N, N)).tocsr()
 
 
-def _crossing(path, ev, stable, n, lo, hi):
-    """Bisect path indices [lo stable, hi unstable] for mode n by ``stable`` (one Cholesky where
-    K_n is definite), then the zero crossing's load between the last two, from their eigenvalues."""
-    lo, hi = _bisect(lambda k: stable(k, n), lo, hi)
-    e_lo, e_hi = ev(lo, n), ev(hi, n)
-    w = e_lo / (e_lo - e_hi)
-    return (1 - w) * path[lo].lam + w * path[hi].lam
+CROSSING_TOL = 1e-7       # the crossing's load: converged when an estimate moves less (relative)
+CROSSING_POINTS = 8       # most states solved between two path points to locate a crossing
+
+
+def _crossing(path, tracer, probe, n, lo, hi):
+    """The load where mode n's eigenvalue crosses zero between the adjacent path points lo
+    (stable) and hi (not), narrowed on states the path's tracer converges between them
+    (``Tracer.bracket``): the load is interpolated linearly between the bracket's ends, and
+    converged once that estimate moves by less than CROSSING_TOL (relative). Without a tracer,
+    between the two path points."""
+    ends = ((path[lo], probe.eigenvalue(lo, n)), (path[hi], probe.eigenvalue(hi, n)))
+    if tracer is None:
+        return _interpolated(*ends)
+    known = {id(p): v for p, v in ends}
+    estimate = [_interpolated(*ends)]
+
+    def value(point):
+        if id(point) not in known:
+            known[id(point)] = probe.eigenvalue_at(point, n)
+        return known[id(point)]
+
+    def moved_little(f, ends, a, b):
+        previous, estimate[0] = estimate[0], _interpolated(*ends)
+        return abs(estimate[0] - previous) <= CROSSING_TOL * abs(estimate[0])
+
+    ends, _ = tracer.bracket(path[lo], path[hi], value, moved_little,
+                             max_points=CROSSING_POINTS)
+    return _interpolated(*ends)
+
+
+def _interpolated(end_a, end_b):
+    """The load where a value crosses zero, linearly between two (PathPoint, value) of
+    opposite signs."""
+    (pa, fa), (pb, fb) = end_a, end_b
+    w = fa / (fa - fb)
+    return (1 - w) * pa.lam + w * pb.lam
+
+
+class _PathModes:
+    """Mode n's stiffness along one checked path, at its points (cached by index) or at states
+    solved between them: the state, the pressure and the indenter's contact that K_n needs."""
+
+    def __init__(self, fab, fm, snap, load, pressure):
+        self.fm, self.path, self.ndofs = fm, snap.path, fab.model.ndofs
+        # ``critical_load`` drives the pressure against the state: dP = -sign(pole) lam
+        against = -np.sign(fab.pole_deflection(self.path[0].u[: self.ndofs]))
+        self.pressure_of = ((lambda p: against * p.lam) if load == "pressure"
+                            else (lambda p: pressure))
+        self.indenter = _Indenter(fab, pressure) if load == "force" else None
+        self.cache = {}
+
+    def args(self, point, n, k=None):
+        """(u, n, pressure, contact) of K_n at a path point (path index k: its contact kept)."""
+        extra = None
+        if self.indenter is not None:
+            if k is None:
+                extra = contact_stiffness(self.fm, self.indenter, point.u)
+            else:
+                if ("contact", k) not in self.cache:
+                    self.cache[("contact", k)] = contact_stiffness(self.fm, self.indenter,
+                                                                   point.u)
+                extra = self.cache[("contact", k)]
+        return point.u[: self.ndofs], n, self.pressure_of(point), extra
+
+    def _at(self, what, k, n, compute):
+        if (what, k, n) not in self.cache:
+            self.cache[(what, k, n)] = compute(*self.args(self.path[k], n, k))
+        return self.cache[(what, k, n)]
+
+    def definite(self, k, n):
+        """Whether K_n at path point k is positive definite (one Cholesky)."""
+        return self._at("definite", k, n, self.fm.stiffness_positive_definite)
+
+    def eigenvalue(self, k, n):
+        """The omega^2 nearest zero of mode n at path point k."""
+        return self._at("eigenvalue", k, n, self.fm.lowest_eigenvalue)
+
+    def shell_mode_unstable(self, k, n):
+        """Whether the omega^2 nearest zero of mode n at path point k is negative and its mode
+        is not confined to the face (participation at least FACE_MODE_PARTICIPATION)."""
+        def unstable(*args):
+            value, phi = self.fm.lowest_mode(*args)
+            return value < 0 and participation_ratio(phi) >= FACE_MODE_PARTICIPATION
+        return self._at("shell", k, n, unstable)
+
+    def eigenvalue_at(self, point, n):
+        return self.fm.lowest_eigenvalue(*self.args(point, n))
+
+    def definite_at(self, point, n):
+        return self.fm.stiffness_positive_definite(*self.args(point, n))
 
 
 def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
     """Check a ``SnapResult`` from ``loading.critical_load`` (load "field" or "pressure") or
     ``reading.blocking_force`` (load "force", the indenter pressing at ``pressure``);
     ``fm``: the design's FourierModes, if the caller has one."""
-    fm = fm or FourierModes(fab.model)
-    path, ndofs = snap.path, fab.model.ndofs
+    path = snap.path
+    probe = _PathModes(fab, fm or FourierModes(fab.model), snap, load, pressure)
+    tracer = getattr(snap, "tracer", None)            # states between path points, if any
+    if tracer is not None and path[0].tangent_u is None:
+        tracer = None
     fold = int(np.argmax([abs(p.lam) for p in path]))
-    # ``critical_load`` drives the pressure against the state: dP = -sign(pole) lam
-    against = -np.sign(fab.pole_deflection(path[0].u[:ndofs]))
-    pressure_of = (lambda p: against * p.lam) if load == "pressure" else (lambda p: pressure)
-    contact = {}
-    if load == "force":
-        indenter = _Indenter(fab, pressure)
-
-    def arguments(k):
-        """Mode n's state, pressure and contact matrix at path point k (the contact built once
-        a point)."""
-        extra = None
-        if load == "force":
-            if k not in contact:
-                contact[k] = contact_stiffness(fm, indenter, path[k].u)
-            extra = contact[k]
-        return path[k].u[:ndofs], pressure_of(path[k]), extra
-
-    @functools.cache
-    def ev(k, n):
-        """Lowest omega^2 of mode n at path point k."""
-        u, p, extra = arguments(k)
-        return fm.lowest_eigenvalue(u, n, p, extra)
-
-    @functools.cache
-    def definite(k, n):
-        """Whether K_n at path point k is positive definite (one Cholesky)."""
-        u, p, extra = arguments(k)
-        return fm.stiffness_positive_definite(u, n, p, extra)
-
-    def stable(k, n):
-        """Whether mode n's eigenvalue nearest zero is >= 0 at point k: a positive definite K_n
-        says so by one Cholesky; only where that fails is the eigenvalue solved for, since a
-        mode confined to the pole's compressed face can make K_n indefinite far below zero,
-        where the shift-invert solve (and so this check) does not look (``FourierModes``)."""
-        return definite(k, n) or ev(k, n) >= 0
-
-    result, first, face_candidates = PathStability(), None, []
+    result, onsets, faces = PathStability(), [], []
     for n in modes:
-        if stable(fold, n):
-            if not definite(fold, n):       # stable, yet K_n indefinite: a face mode
-                face_candidates.append(n)
-            continue
-        if not stable(0, n):            # unstable from the start: not an onset on this path
-            result.unstable_at_start += (n,)
-            continue
-        value = _crossing(path, ev, stable, n, 0, fold)
+        if probe.definite(fold, n):
+            continue                                # K_n definite up to the fold: stable
+        lo = hi = 0
+        if probe.definite(0, n):
+            lo, hi = _bisect(lambda k: probe.definite(k, n), 0, fold)
+        # where K_n turns indefinite, a negative eigenvalue nearest zero whose mode spans the
+        # shell is the mode's own, just crossed; otherwise it is a mode of the compressed face
+        # (confined to a few elements, or far below zero while the one nearest it is not
+        # negative), and past it the eigenvalue nearest zero is no longer n's to follow
+        if not probe.shell_mode_unstable(hi, n):
+            faces.append((lo, hi, n))
+        elif hi == 0:
+            result.unstable_at_start += (n,)        # not an onset on this path
+        else:
+            onsets.append((lo, hi, n))
+    _first_onset(result, path, tracer, probe, onsets)
+    _earliest_face(result, path, tracer, probe, faces)
+    return result
+
+
+def _first_onset(result, path, tracer, probe, onsets):
+    """The earliest of the onsets' crossings (the lower n on a tie), each (lo, hi, n) located
+    only where it can come before those found."""
+    first = None
+    for lo, hi, n in sorted(onsets):
+        if first is not None and abs(path[lo].lam) >= abs(first[1]):
+            break                                   # a crossing past path[lo] is not the first
+        value = _crossing(path, tracer, probe, n, lo, hi)
         if first is None or abs(value) < abs(first[1]):
             first = (n, value)
     if first:
         result.mode, result.load = first
-    _earliest_face_mode(result, path, definite, face_candidates, fold)
-    return result
 
 
-def _earliest_face_mode(result, path, definite, modes, fold):
-    """Set ``result.surface_mode`` and ``surface_load`` from the earliest face mode of
-    ``modes`` (each indefinite at the fold): each n is searched only below the earliest found so
-    far, the lower n kept on a tie. Like the onsets, it assumes K_n stays indefinite once it is."""
-    best = None                                  # (n, lo, hi): path indices
-    for n in modes:
-        if best is not None and (best[2] == 0 or definite(best[1], n)):
-            continue                             # not earlier than the one found
-        best = (n, *_first_indefinite(definite, n, fold if best is None else best[1]))
-    if best:
-        n, lo, hi = best
-        result.surface_mode = n
-        result.surface_load = (0.0, 0.0) if hi == 0 else (float(path[lo].lam), float(path[hi].lam))
+def _earliest_face(result, path, tracer, probe, faces):
+    """The earliest face mode of ``faces`` ((lo, hi, n) between path points), its bracket
+    narrowed on states between them where there is a tracer."""
+    earliest = None                                 # (first state with it, n, last without)
+    for lo, hi, n in sorted(faces):
+        if earliest is not None and abs(path[lo].lam) >= abs(earliest[0].lam):
+            break                                   # cannot come before the one found
+        if hi == 0:
+            earliest = (path[0], n, path[0])
+            break
+        a, b = path[lo], path[hi]
+        if tracer is not None:
+            a, b = _narrowed(tracer, a, b, lambda point: probe.definite_at(point, n))
+        if earliest is None or abs(b.lam) < abs(earliest[0].lam):
+            earliest = (b, n, a)
+    if earliest is not None:
+        b, result.surface_mode, a = earliest
+        result.surface_load = (0.0, 0.0) if b is path[0] else (float(a.lam), float(b.lam))
 
 
-def _first_indefinite(definite, n, end):
-    """Path indices (last where K_n is definite, first where it is not) below ``end``, where it
-    is not, bisected by Cholesky alone; (0, 0) where it is not definite at the start."""
-    if not definite(0, n):
-        return 0, 0
-    return _bisect(lambda k: definite(k, n), 0, end)
+FACE_TOL = 1e-3            # a face mode's onset bracket, relative to its load
+
+
+def _narrowed(tracer, lo, hi, holds, rel_tol=FACE_TOL):
+    """The last state where ``holds`` and the first where it does not, between the PathPoints lo
+    (holds) and hi (does not): bisected in arclength on states the tracer converges, until
+    their loads are within ``rel_tol`` (or a state does not converge)."""
+    a, b = 0.0, tracer.distance(lo, hi)
+    pa, pb = lo, hi
+    while abs(pb.lam - pa.lam) > rel_tol * abs(pb.lam):
+        s = 0.5 * (a + b)
+        try:
+            point, _ = tracer.point_at(lo, s)
+        except (FloatingPointError, RuntimeError, ValueError):
+            break
+        if holds(point):
+            a, pa = s, point
+        else:
+            b, pb = s, point
+    return pa, pb
 
 
 def _bisect(holds, lo, hi):

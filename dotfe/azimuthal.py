@@ -277,6 +277,10 @@ class FourierModes:
         unstable; the lowest one unless another lies far below zero (a mode confined to a few
         elements, which ``stiffness_positive_definite`` sees). ``extra``: a matrix added to K_n
         (the indenter's contact, ``asymmetric``)."""
+        return self.lowest_mode(u0, n, pressure, extra, vector=False)
+
+    def lowest_mode(self, u0, n, pressure=0.0, extra=None, vector=True):
+        """``lowest_eigenvalue`` and its mode shape on the free dofs: (omega^2, phi)."""
         Kr = self._reduced_stiffness(u0, n, pressure, extra)
         if n not in self._reduced_mass:
             self._reduced_mass[n] = self.reduce(self.mass(n), n)
@@ -285,9 +289,9 @@ class FourierModes:
         shifted = self._band_layout(n).factorize(Kr + SHIFT * Mr)
         inverse = spla.LinearOperator(Kr.shape, matvec=shifted.solve, dtype=float)
         # six Lanczos vectors, not ARPACK's default 20: fewer solves, the same eigenvalue
-        vals = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", OPinv=inverse, ncv=6,
-                          return_eigenvectors=False)
-        return float(vals[0])
+        found = spla.eigsh(Kr, k=1, M=Mr, sigma=-SHIFT, which="LM", OPinv=inverse, ncv=6,
+                           return_eigenvectors=vector)
+        return (float(found[0][0]), found[1][:, 0]) if vector else float(found[0])
 
     def stiffness_positive_definite(self, u0, n, pressure=0.0, extra=None):
         """Whether K_n (plus ``extra``) is positive definite at u0, i.e. every omega^2 of mode n

@@ -5,6 +5,7 @@ with their units in their names, the curves behind them, and every failure with 
 saves to and loads from JSON (no pickle): the response surface is built from these.
 """
 import dataclasses
+import functools
 import json
 import time
 from dataclasses import dataclass, field
@@ -17,6 +18,7 @@ from dotfe.azimuthal import FourierModes
 from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
 from dotfe.fabrication import fabricate
+from dotfe.forked import run_tasks
 from dotfe.loading import critical_load, pressurize
 from dotfe.reading import blocking_force
 from dotfe.retry import CAREFUL_FABRICATION, CAREFUL_TRACE, StepFailed, run_step
@@ -85,7 +87,8 @@ class Characterization:
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
     retried: list = field(default_factory=list)   # steps that failed once and passed carefully
-    seconds: dict = field(default_factory=dict)
+    seconds: dict = field(default_factory=dict)   # per step, in the process that ran it
+    wall_seconds: float = None                     # the whole characterization, wall clock
 
     @property
     def converged(self):
@@ -155,18 +158,45 @@ class _Run:
 
 def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
                  pressures_kPa=(), sweep_levels=0, progress=None, sweep_fractions=(),
-                 azimuthal_modes=0):
+                 azimuthal_modes=0, workers=1):
     """Characterize one dot. ``pressures_kPa`` adds B_c and F at those dP; ``sweep_levels`` > 0
     adds sweeps of B_c over dP in (-P_cr, P_cr) and of F over [0, P_cr) with that many levels;
     ``sweep_fractions`` adds levels at those fractions of the dot's own P_cr;
     ``azimuthal_modes`` > 0 checks the ON state and the writing and suction paths against the
-    azimuthal modes n = 1..azimuthal_modes (``dotfe.asymmetric``)."""
+    azimuthal modes n = 1..azimuthal_modes (``dotfe.asymmetric``). The steps after fabrication
+    run on ``workers`` forked processes (``dotfe.forked``), with the same result."""
+    t0 = time.perf_counter()
     res = Characterization(design.thickness * 1e3, design.prestretch, design.diameter * 1e3,
                            mesh.elements_through_thickness, mesh.elements_along_radius(design))
     run = _Run(res, progress)
     fab = run("fabrication", fabricate, design, material, mesh, careful=CAREFUL_FABRICATION)
-    if fab is None:
-        return res
+    if fab is not None:
+        _fabricated(run, fab, res)
+        modes = tuple(range(1, azimuthal_modes + 1))
+        fm = FourierModes(fab.model) if modes else None
+        res.azimuthal_modes = len(modes)
+        steps = [_reading, _pressure, _field] + ([_on_state] if modes else [])   # longest first
+        parts = _in_parts(res, progress, workers, [
+            functools.partial(step, fab, fm, modes) for step in steps])
+        for step in (_pressure, _field, _reading, _on_state):          # the record's order
+            if step in steps:
+                _merge(res, parts[steps.index(step)])
+        res.critical_field_off_to_on_mT = res.critical_field_mT
+        levels = sorted(set(float(p) for p in pressures_kPa))
+        if sweep_levels and res.critical_pressure_kPa:
+            levels += list(np.round(np.linspace(-0.9, 0.9, sweep_levels) * res.critical_pressure_kPa, 3))
+        if res.critical_pressure_kPa:
+            levels += [pressure_level(s, res.critical_pressure_kPa) for s in sweep_fractions]
+        levels = [p for p in sorted(set(levels)) if p != 0.0]
+        for part in _in_parts(res, progress, workers, [
+                functools.partial(_pressure_level, fab, fm, modes, p) for p in levels]):
+            _merge(res, part)
+    res.wall_seconds = round(time.perf_counter() - t0, 3)
+    return res
+
+
+def _fabricated(run, fab, res):
+    """The fabricated dot's numbers and its natural frequency."""
     res.height_mid_mm, res.height_top_mm = (round(h * 1e3, 6) for h in fab.heights())
     res.pole_stretch_min_on = round(min_pole_stretch(fab.model, fab.u_on), 4)
     prof = fab.profile()
@@ -176,13 +206,50 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
     freq = run("natural_frequency", natural_frequency, fab)
     res.natural_frequency_Hz = None if freq is None else round(freq, 3)
 
-    snap = pressure_snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure",
-                               careful=CAREFUL_TRACE)
+
+def _blank(res):
+    """An empty Characterization of the same design and mesh: one task's part of the result."""
+    return Characterization(res.thickness_mm, res.prestretch, res.diameter_mm,
+                            res.elements_through_thickness, res.elements_along_radius)
+
+
+def _in_parts(res, progress, workers, steps):
+    """Run each step(part, run) on a blank part of ``res``, on ``workers`` processes; returns
+    the parts in the order of ``steps``."""
+    def task(step):
+        part = _blank(res)
+        step(part, _Run(part, progress))
+        return part
+    return run_tasks([functools.partial(task, step) for step in steps], workers)
+
+
+def _merge(res, part):
+    """Add a task's part to the result: its lists appended, its step times and the values it set."""
+    blank = _blank(res)
+    for f in dataclasses.fields(Characterization):
+        value = getattr(part, f.name)
+        if isinstance(value, list) and f.name != "surface_modes_on":
+            getattr(res, f.name).extend(value)
+        elif isinstance(value, dict):
+            getattr(res, f.name).update(value)
+        elif value != getattr(blank, f.name):
+            setattr(res, f.name, value)
+
+
+def _pressure(fab, fm, modes, res, run):
+    snap = run("critical_pressure", critical_load, fab, fab.u_on, "pressure",
+               careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_pressure_kPa = round(snap.critical_load / 1e3, 5)
         res.folds += [dict(step="pressure", load=f.load, kind=f.kind) for f in snap.folds]
-    snap = field_snap = run("critical_field", critical_load, fab, fab.u_on, "field",
-                            careful=CAREFUL_TRACE)
+        _check(run, fab, fm, modes, res, "suction", snap, 0.0)
+
+
+def _field(fab, fm, modes, res, run):
+    # OFF -> ON at dP = 0 is the mirror image z -> -z of ON -> OFF, and so is the discrete
+    # problem (mirror-symmetric dofs and quadrature; OFF is ON's re-converged mirror): the two
+    # traces agree to 5e-13 (tests/test_surface.py), so the second is not run
+    snap = run("critical_field", critical_load, fab, fab.u_on, "field", careful=CAREFUL_TRACE)
     if snap is not None:
         res.critical_field_mT = round(snap.critical_load * 1e3, 4)
         upto = int(np.argmax(snap.loads)) + 1
@@ -191,33 +258,27 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         res.field_path_field_mT = [round(float(b) * 1e3, 4) for b in snap.loads]
         res.field_path_pole_mm = _mm(snap.pole)
         res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]
-    # OFF -> ON at dP = 0 is the mirror image z -> -z of ON -> OFF, and so is the discrete
-    # problem (mirror-symmetric dofs and quadrature; OFF is ON's re-converged mirror): the two
-    # traces agree to 5e-13 (tests/test_surface.py), so the second is not run
-    res.critical_field_off_to_on_mT = res.critical_field_mT
-    ind = reading = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
+        _check(run, fab, fm, modes, res, "writing", snap, 0.0)
+
+
+def _reading(fab, fm, modes, res, run):
+    ind = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
     if ind is not None:
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
         res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
         res.indentation_travel_mm = _mm(ind.travel)
         res.indentation_force_mN = [round(float(f) * 1e3, 4) for f in ind.force]
-
-    levels = sorted(set(float(p) for p in pressures_kPa))
-    if sweep_levels and res.critical_pressure_kPa:
-        pcr = res.critical_pressure_kPa
-        levels += list(np.round(np.linspace(-0.9, 0.9, sweep_levels) * pcr, 3))
-    if res.critical_pressure_kPa:
-        levels += [pressure_level(s, res.critical_pressure_kPa) for s in sweep_fractions]
-    check = _no_check
-    if azimuthal_modes:
-        check = _azimuthal(run, fab, res, range(1, azimuthal_modes + 1), field_snap,
-                           pressure_snap, reading)
-    _pressure_levels(run, fab, res, sorted(set(levels)), check)
-    return res
+        _check(run, fab, fm, modes, res, "reading", ind, 0.0)
 
 
-def _no_check(path, snap, pressure_kPa):
-    pass
+def _on_state(fab, fm, modes, res, run):
+    """The ON state's lowest frequency per mode, and its concave-face modes."""
+    freqs = run("azimuthal modes of the ON state", on_state_frequencies, fm, fab.u_on, modes)
+    if freqs is not None:
+        res.azimuthal_frequency_on_Hz = freqs
+        res.wrinkled = wrinkled(freqs)
+        res.surface_modes_on = run("concave-face modes of the ON state", face_modes_at_rest,
+                                   fm, fab.u_on, modes, freqs)
 
 
 # the paths checked for asymmetric onsets: (load kind, unit factor from SI, digits, the
@@ -228,43 +289,30 @@ _PATHS = {"writing": ("field", 1e3, 4, "asymmetric_mode_writing", "critical_fiel
           "reading": ("force", 1e3, 4, "asymmetric_mode_reading", "blocking_force_asymmetric_mN")}
 
 
-def _azimuthal(run, fab, res, modes, field_snap, pressure_snap, reading):
-    """The ON state's modes and the dP = 0 paths' onsets; returns check(path, snap, dP_kPa),
-    which records the onset along one more path in ``res.asymmetric_onsets``."""
-    res.azimuthal_modes = len(modes)
-    fm = FourierModes(fab.model)
-    freqs = run("azimuthal modes of the ON state", on_state_frequencies, fm, fab.u_on, modes)
-    if freqs is not None:
-        res.azimuthal_frequency_on_Hz = freqs
-        res.wrinkled = wrinkled(freqs)
-        res.surface_modes_on = run("concave-face modes of the ON state", face_modes_at_rest,
-                                   fm, fab.u_on, modes, freqs)
-
-    def check(path, snap, pressure_kPa):
-        load, to_unit, digits, mode_key, value_key = _PATHS[path]
-        where = "" if pressure_kPa == 0 else f" at {pressure_kPa:g} kPa"
-        ps = run(f"azimuthal modes along the {path} path{where}", path_stability, fab, snap,
-                 load, pressure_kPa * 1e3, tuple(modes), fm)
-        if ps is None:
-            return
-        # suction helps ON -> OFF; overpressure resists it (and helps hold a reading finger)
-        mode, value = onset(ps, pressure_helps=not (path == "writing" and pressure_kPa > 0))
-        res.asymmetric_onsets.append({"path": path, "pressure_kPa": pressure_kPa, "mode": mode,
-                                      "load": None if value is None else round(value * to_unit,
-                                                                               digits)})
-        if ps.surface_mode is not None:
-            res.surface_onsets.append({"path": path, "pressure_kPa": pressure_kPa,
-                                       "mode": ps.surface_mode,
-                                       "load": [round(abs(v) * to_unit, digits)
-                                                for v in ps.surface_load]})
-        if pressure_kPa == 0 and ps.asymmetric:     # the dP = 0 summary, as before the levels
-            setattr(res, mode_key, ps.mode)
-            setattr(res, value_key, round(abs(ps.load) * to_unit, digits))
-
-    for path, snap in (("writing", field_snap), ("suction", pressure_snap), ("reading", reading)):
-        if snap is not None:
-            check(path, snap, 0.0)
-    return check
+def _check(run, fab, fm, modes, res, path, snap, pressure_kPa):
+    """The onset along one path (where modes are checked), recorded in
+    ``res.asymmetric_onsets`` (and the dP = 0 summary)."""
+    if not modes:
+        return
+    load, to_unit, digits, mode_key, value_key = _PATHS[path]
+    where = "" if pressure_kPa == 0 else f" at {pressure_kPa:g} kPa"
+    ps = run(f"azimuthal modes along the {path} path{where}", path_stability, fab, snap,
+             load, pressure_kPa * 1e3, modes, fm)
+    if ps is None:
+        return
+    # suction helps ON -> OFF; overpressure resists it (and helps hold a reading finger)
+    mode, value = onset(ps, pressure_helps=not (path == "writing" and pressure_kPa > 0))
+    res.asymmetric_onsets.append({"path": path, "pressure_kPa": pressure_kPa, "mode": mode,
+                                  "load": None if value is None else round(value * to_unit,
+                                                                           digits)})
+    if ps.surface_mode is not None:
+        res.surface_onsets.append({"path": path, "pressure_kPa": pressure_kPa,
+                                   "mode": ps.surface_mode,
+                                   "load": [round(abs(v) * to_unit, digits)
+                                            for v in ps.surface_load]})
+    if pressure_kPa == 0 and ps.asymmetric:     # the dP = 0 summary
+        setattr(res, mode_key, ps.mode)
+        setattr(res, value_key, round(abs(ps.load) * to_unit, digits))
 
 
 def pressure_level(fraction, critical_pressure_kPa):
@@ -272,25 +320,23 @@ def pressure_level(fraction, critical_pressure_kPa):
     return round(float(fraction) * critical_pressure_kPa, 3)
 
 
-def _pressure_levels(run, fab, res, levels_kPa, check=_no_check):
-    for p in levels_kPa:
-        if p == 0.0:
-            continue
-        u = run(f"pressurize {p:g} kPa", pressurize, fab, fab.u_on, p * 1e3)
-        if u is None:
-            continue
-        res.height_sweep_pressure_kPa.append(p)
-        res.height_sweep_top_mm.append(round(fab.heights(u)[1] * 1e3, 6))
-        snap = run(f"critical_field at {p:g} kPa", critical_load, fab, u, "field", p * 1e3,
-                   careful=CAREFUL_TRACE)
-        if snap is not None:
-            res.field_sweep_pressure_kPa.append(p)
-            res.field_sweep_critical_field_mT.append(round(snap.critical_load * 1e3, 4))
-            check("writing", snap, p)
-        if p > 0:
-            ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3,
-                      careful=CAREFUL_TRACE)
-            if ind is not None:
-                res.force_sweep_pressure_kPa.append(p)
-                res.force_sweep_blocking_force_mN.append(round(ind.blocking_force * 1e3, 4))
-                check("reading", ind, p)
+def _pressure_level(fab, fm, modes, p, res, run):
+    """B_c (and for dP > 0 the blocking force) at pressure difference p (kPa), checked."""
+    u = run(f"pressurize {p:g} kPa", pressurize, fab, fab.u_on, p * 1e3)
+    if u is None:
+        return
+    res.height_sweep_pressure_kPa.append(p)
+    res.height_sweep_top_mm.append(round(fab.heights(u)[1] * 1e3, 6))
+    snap = run(f"critical_field at {p:g} kPa", critical_load, fab, u, "field", p * 1e3,
+               careful=CAREFUL_TRACE)
+    if snap is not None:
+        res.field_sweep_pressure_kPa.append(p)
+        res.field_sweep_critical_field_mT.append(round(snap.critical_load * 1e3, 4))
+        _check(run, fab, fm, modes, res, "writing", snap, p)
+    if p > 0:
+        ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3,
+                  careful=CAREFUL_TRACE)
+        if ind is not None:
+            res.force_sweep_pressure_kPa.append(p)
+            res.force_sweep_blocking_force_mN.append(round(ind.blocking_force * 1e3, 4))
+            _check(run, fab, fm, modes, res, "reading", ind, p)

@@ -127,6 +127,8 @@ class PathPoint:
     tangent_lam: float                # d lam / ds: its sign change marks a limit point
     stable: bool = None               # the free-dof tangent is positive definite (from the
                                       # corrector's last factorization, within tolerance of u)
+    tangent_u: np.ndarray = field(default=None, repr=False)   # free-dof part of the unit
+                                      # path tangent: a step from this point starts along it
 
 
 @dataclass
@@ -137,6 +139,11 @@ class TraceOptions:
     max_steps: int = 400
     target_iterations: int = 4
     newton: NewtonOptions = field(default_factory=NewtonOptions)
+
+
+FOLD_LOAD_TOL = 1e-8     # a located fold's load: its estimated distance below the limit point,
+                         # of the load's scale (1e-9 T of a field, 1e-4 Pa of a pressure)
+BRACKET_WIDTH_TOL = 1e-9   # a located point's bracket, in the scaled arclength
 
 
 class Tracer:
@@ -191,35 +198,112 @@ class Tracer:
                 return u, lam, it, (lu, r_lam)
         raise FloatingPointError("corrector did not converge")
 
+    def point_at(self, base, ds, guess=None):
+        """The path point one step ds on from the PathPoint ``base``: predicted along its
+        tangent (or from ``guess``, a (u, lam) nearer the path), corrected on the plane normal
+        to the tangent at distance ds; returns (point, Newton iterations)."""
+        free = self.p.free
+        u_pred_f = base.u[free] + ds * base.tangent_u
+        lam_pred = base.lam + ds * base.tangent_lam
+        if guess is None:
+            u0 = base.u.copy()
+            u0[free] = u_pred_f
+            lam0 = lam_pred
+        else:
+            u0, lam0 = guess
+        u, lam, its, lu = self._corrector(self.p.impose(u0, lam0), lam0, base.tangent_u,
+                                          base.tangent_lam, u_pred_f, lam_pred)
+        tu, tl, stable = self.tangent_at(u, lam, previous=(base.tangent_u, base.tangent_lam),
+                                         factorized=lu)
+        return PathPoint(u, lam, tl, stable, tu), its
+
+    def distance(self, base, point):
+        """The step ds from ``base`` that ``point_at`` corrects onto ``point``'s plane."""
+        du = point.u[self.p.free] - base.u[self.p.free]
+        return self.w_u * base.tangent_u @ du + self.w_l * base.tangent_lam * (point.lam - base.lam)
+
+    def bracket(self, lo, hi, value, done, max_points=12):
+        """Narrow a sign change of ``value(point)`` between PathPoints lo and hi by regula
+        falsi with Illinois' halving, on points ``point_at(lo, s)`` converges, until
+        ``done(f, ends, a, b)`` (the new value; the bracket, ((point, value) on lo's side,
+        (point, value) on hi's side), and its ends' s), ``max_points`` points, or a point that
+        does not converge. Returns the bracket and the points solved."""
+        ends = [(lo, value(lo)), (hi, value(hi))]
+        a, b = 0.0, self.distance(lo, hi)
+        fa, fb = ends[0][1], ends[1][1]
+        solved, side = [], 0
+        for _ in range(max_points):
+            if fa == fb or b - a < BRACKET_WIDTH_TOL:
+                break
+            s = (a * fb - b * fa) / (fb - fa)
+            try:
+                point = self._between(lo, s, ends, a, b, first=not solved)
+            except (FloatingPointError, RuntimeError, ValueError):
+                break                    # the bracket so far stands
+            solved.append(point)
+            f = value(point)
+            if (f > 0) == (ends[0][1] > 0):
+                ends[0], a, fa = (point, f), s, f
+                fb = fb / 2 if side == 1 else fb       # Illinois: the stale end's weight halved
+                side = 1
+            else:
+                ends[1], b, fb = (point, f), s, f
+                fa = fa / 2 if side == -1 else fa
+                side = -1
+            if f == 0 or done(f, ends, a, b):
+                break
+        return tuple(ends), solved
+
+    def _between(self, lo, s, ends, a, b, first):
+        """The point at s between a bracket's ends (at a and b): corrected from lo's tangent
+        predictor the first time, after that from the state interpolated between the ends
+        (closer once the bracket has narrowed), and from the predictor again if that fails."""
+        if not first:
+            w = (s - a) / (b - a)
+            (pa, _), (pb, _) = ends
+            try:
+                return self.point_at(lo, s, ((1 - w) * pa.u + w * pb.u,
+                                             (1 - w) * pa.lam + w * pb.lam))[0]
+            except (FloatingPointError, RuntimeError, ValueError):
+                pass
+        return self.point_at(lo, s)[0]
+
+    def locate_fold(self, lo, hi):
+        """The limit point of lam between PathPoints lo (d lam/ds > 0) and hi (<= 0), the zero
+        of d lam/ds. Near it lam(s) ~ lam* - k (s - s*)^2 / 2, so a point of slope f lies
+        f^2 / 2k below it: converged once that is under FOLD_LOAD_TOL of the load's scale (or
+        the bracket is narrower than BRACKET_WIDTH_TOL: a fold where the slope jumps, as
+        when a contact ring closes). Returns the point of largest lam found."""
+        tol = FOLD_LOAD_TOL * self.p.lam_scale
+
+        def close_enough(f, ends, a, b):
+            curvature = (ends[0][1] - ends[1][1]) / (b - a)
+            return f * f / (2 * curvature) < tol
+
+        _, solved = self.bracket(lo, hi, lambda p: p.tangent_lam, close_enough)
+        return max([lo, hi] + solved, key=lambda p: p.lam)
+
     def trace(self, u0, lam0, stop, direction=1.0, on_point=None):
         """Follow the path from (u0, lam0) until ``stop(point, history)`` is true.
 
-        ``direction`` is the sign of d lam/ds at the start. Returns the list of PathPoints.
+        ``direction`` is the sign of d lam/ds at the start. Returns the list of PathPoints
+        (``stop`` may insert points into the history, e.g. a located fold).
         """
         tu, tl, stable = self.tangent_at(u0, lam0, direction=direction)
-        history = [PathPoint(u0, lam0, tl, stable)]
+        point = PathPoint(u0, lam0, tl, stable, tu)
+        history = [point]
         ds = self.opts.ds
-        u, lam = u0, lam0
         for _ in range(self.opts.max_steps):
             while True:
-                u_pred_f = u[self.p.free] + ds * tu
-                lam_pred = lam + ds * tl
-                guess = u.copy()
-                guess[self.p.free] = u_pred_f
-                guess = self.p.impose(guess, lam_pred)
                 try:
-                    u_new, lam_new, its, lu = self._corrector(guess, lam_pred, tu, tl, u_pred_f,
-                                                              lam_pred)
-                    tu_new, tl_new, stable = self.tangent_at(u_new, lam_new, previous=(tu, tl),
-                                                             factorized=lu)
+                    new, its = self.point_at(point, ds)
                     break
                 except (FloatingPointError, RuntimeError, ValueError) as err:
                     ds *= 0.5
                     if ds < self.opts.ds_min:
-                        raise ContinuationFailure(
-                            f"path stalled at lam = {lam:.6g} after {len(history)} points: {err}")
-            u, lam, tu, tl = u_new, lam_new, tu_new, tl_new
-            point = PathPoint(u, lam, tl, stable)
+                        raise ContinuationFailure(f"path stalled at lam = {point.lam:.6g} after "
+                                                  f"{len(history)} points: {err}")
+            point = new
             history.append(point)
             if on_point is not None:
                 on_point(point)
@@ -229,7 +313,8 @@ class Tracer:
                 ds = min(ds * 1.5, self.opts.ds_max)
             elif its > self.opts.target_iterations + 2:
                 ds *= 0.6
-        raise ContinuationFailure(f"no end of path after {self.opts.max_steps} steps (lam = {lam:.6g})")
+        raise ContinuationFailure(f"no end of path after {self.opts.max_steps} steps "
+                                  f"(lam = {point.lam:.6g})")
 
 
 def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, opts=NewtonOptions(),

@@ -2,7 +2,8 @@
 
 ``critical_load`` follows the equilibrium path of a load (field or pressure) by pseudo-arclength
 from a stable state past the first global limit point of the load, the snap, until the load has
-fallen 1 % below it on the unstable branch. That limit point is the critical load. Smaller local folds
+fallen 1 % below it on the unstable branch. That limit point is the critical load, located where
+d lam/ds = 0 on states solved between path points (``Tracer.locate_fold``). Smaller local folds
 (the most compressed face near the pole can fold the path a little before the snap) are passed by
 the arclength method and told apart from the global snap by where their critical mode sits (see
 ``stability.mode_localization``); all folds found are returned with their kind.
@@ -17,6 +18,8 @@ from dotfe.stability import critical_mode, LOCAL_MODE_PARTICIPATION
 FIELD_SCALE = 0.1       # T, arclength metric scale of a field
 PRESSURE_SCALE = 1e4    # Pa, arclength metric scale of a pressure
 SNAP_UNLOAD = 0.01      # past a global fold, a 1 % fall of the load confirms the snap
+FLAT_TOL = 1e-7         # a path that ends flat: its last point's pole, of the start's
+SNAP_TRACE = TraceOptions(ds=0.1, ds_max=0.8, target_iterations=5)   # the load paths' steps
 
 
 @dataclass
@@ -34,6 +37,8 @@ class SnapResult:
     pole: np.ndarray                      # ... and mid-surface pole deflection (m)
     folds: list = field(default_factory=list)
     path: list = field(default_factory=list, repr=False)   # the PathPoints traced
+    tracer: object = field(default=None, repr=False)       # the path's Tracer: states between
+                                                            # its points (``Tracer.point_at``)
 
 
 def _tangent(model, field_sign=0.0, pressure_sign=0.0, pressure=0.0, field=0.0):
@@ -91,21 +96,25 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
     unload = SNAP_UNLOAD if unload is None else unload
     start = fab.pole_deflection(u_start)
     scale = problem.lam_scale
-    tracer = Tracer(problem, opts or TraceOptions(ds=0.1, ds_max=0.4))
+    tracer = Tracer(problem, opts or SNAP_TRACE)
     folds = []
     watch = _SurfaceWatch(problem, scale)
 
     def snapped(point, history):
         if point.lam < lam_start - 0.5 * scale:
             raise ContinuationFailure("the path turned back to negative load before snapping")
-        if len(history) >= 3 and history[-2].tangent_lam > 0 >= point.tangent_lam:
-            folds.append(_classify(fab, problem, history))
+        if len(history) >= 2 and history[-2].tangent_lam > 0 >= point.tangent_lam:
+            fold = tracer.locate_fold(history[-2], point)
+            if fold is not point and fold is not history[-2]:
+                history.insert(len(history) - 1, fold)      # the path runs through it
+            folds.append(_classify(fab, problem, fold))
         glob = [f.load for f in folds if f.kind == "global"]
         watch.check(point, bool(glob))
         # past the snap the unstable branch only unloads; surface folds there are irrelevant
         if glob and point.lam < (1.0 - unload) * max(p.lam for p in history):
             return True
         if ends_flat and fab.pole_deflection(point.u) * np.sign(start) <= 0:
+            history[-1] = _flat_point(fab, tracer, history[-2], point, start)
             return True
         # the pole may cross the clamp plane before the snap (large D/t): only a pole that has
         # gone most of the way to the mirror state without a global fold ends the search
@@ -124,7 +133,16 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
         raise SurfaceInstability(f"the snap at {critical:.6g} was reached on a branch "
                                  f"made unstable by a surface mode at {watch.since:.6g}")
     pole = np.array([fab.pole_deflection(p.u) for p in path])
-    return SnapResult(critical, loads, pole, folds, path)
+    return SnapResult(critical, loads, pole, folds, path, tracer)
+
+
+def _flat_point(fab, tracer, before, past, start):
+    """The path's point where the pole reaches the clamp plane, between ``before`` and
+    ``past``: located to FLAT_TOL of the starting deflection."""
+    tol = FLAT_TOL * abs(start)
+    ends, _ = tracer.bracket(before, past, lambda p: fab.pole_deflection(p.u) * np.sign(start),
+                             lambda f, ends, a, b: abs(f) < tol)
+    return min(ends, key=lambda end: abs(end[1]))[0]
 
 
 class SurfaceInstability(ContinuationFailure):
@@ -166,22 +184,8 @@ class _SurfaceWatch:
                 f"no critical load is returned")
 
 
-def _classify(fab, problem, history):
-    """The fold just passed: its load (parabola through three points) and its kind."""
-    j = max(range(len(history) - 3, len(history)), key=lambda i: history[i].lam)
-    _, pr = critical_mode(problem, history[j].u, history[j].lam)
+def _classify(fab, problem, fold):
+    """A located fold (a PathPoint): its load and its kind, from where its critical mode sits."""
+    _, pr = critical_mode(problem, fold.u, fold.lam)
     kind = "local" if pr < LOCAL_MODE_PARTICIPATION else "global"
-    return Fold(float(_vertex(history, j)), fab.pole_deflection(history[j].u), pr, kind)
-
-
-def _vertex(path, j):
-    """Maximum of the load near point j: parabola through it and its neighbours, in arclength."""
-    if j == 0 or j == len(path) - 1:
-        return path[j].lam
-    lam = np.array([path[i].lam for i in (j - 1, j, j + 1)])
-    du = [np.linalg.norm(path[i + 1].u - path[i].u) for i in (j - 1, j)]
-    s = np.array([0.0, du[0], du[0] + du[1]])
-    c = np.polyfit(s, lam, 2)
-    if c[0] >= 0:
-        return float(lam.max())
-    return float(max(lam.max(), np.polyval(c, -c[1] / (2 * c[0]))))
+    return Fold(float(fold.lam), fab.pole_deflection(fold.u), pr, kind)

@@ -20,12 +20,15 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from dotfe.continuation import NewtonOptions, Problem, newton
+from dotfe.continuation import NewtonOptions, Problem, TraceOptions, newton
 from dotfe.indenter_shape import (CONTACT_RAMP_RATIO, INDENTER_DIAMETER_RATIO,
                                    RIM_WIDTH_RATIO, SNAP_FORCE_DROP, smooth_rim)
 from dotfe.loading import trace_snap, _tangent
 
 PENALTY = 1e4                   # contact stiffness per node, in units of E t
+# each node that comes into contact costs the corrector a few iterations whatever the step, so
+# the indentation path's steps aim at more of them than the load paths' (half the iterations)
+READING_TRACE = TraceOptions(ds=0.1, ds_max=0.4, target_iterations=8)
 
 
 @dataclass
@@ -35,6 +38,7 @@ class IndentationResult:
     force: np.ndarray            # indenter force (N)
     folds: list
     path: list                   # the PathPoints (shell dofs + indenter z, force)
+    tracer: object = None        # the path's Tracer (states between its points)
 
 
 class _Indenter:
@@ -120,7 +124,9 @@ def blocking_force(fab, u_start, pressure=0.0, opts=None):
     U0 = np.append(u_start, np.max(z_top) - g0)
     # on the ramp the first contact is a degenerate (g^2) root: Newton converges linearly there
     U0, _ = newton(problem, U0, touch, NewtonOptions(max_iterations=60))
-    snap = trace_snap(fab, problem, U0, touch, opts=opts, unload=SNAP_FORCE_DROP, ends_flat=True)
+    snap = trace_snap(fab, problem, U0, touch, opts=opts or READING_TRACE, unload=SNAP_FORCE_DROP,
+                      ends_flat=True)
     z = np.array([p.u[ind.n] for p in snap.path])
     blocking = max(float(snap.loads.max()), max((f.load for f in snap.folds), default=0.0))
-    return IndentationResult(blocking, z[0] - z, snap.loads, snap.folds, snap.path)
+    return IndentationResult(blocking, z[0] - z, snap.loads, snap.folds, snap.path,
+                             snap.tracer)

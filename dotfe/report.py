@@ -55,8 +55,8 @@ def dot_report(r):
                 if worst < CREASE_STRETCH else "")
         lines.append(f"  smallest stretch near the pole  {worst:8.3f}{note}")
     lines += _azimuthal_lines(r)
-    lines.append(f"  converged: {'yes' if r.converged else 'NO'}   "
-                 f"(time {sum(r.seconds.values()):.1f} s)")
+    wall = sum(r.seconds.values()) if r.wall_seconds is None else r.wall_seconds
+    lines.append(f"  converged: {'yes' if r.converged else 'NO'}   (time {wall:.1f} s)")
     lines += [f"  failure: {f}" for f in r.failures]
     return "\n".join(lines)
 

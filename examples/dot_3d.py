@@ -25,7 +25,7 @@ unknowns; axisymmetric production mesh 6 x 26 P2): h 0.4474 / 0.4193 mm (mid / t
 0.25 / 0.5 / 1 / 2 deg 579.1 / 577.5 / 574.7 / 570.3 mT (the drop follows Koiter's tilt^(2/3)
 law of an unstable-symmetric bifurcation: 3.1, 4.7, 7.5, 11.9 mT, x 1.59 per doubling,
 2^(2/3) = 1.587); quadrant remanence at 1 deg 569.7 mT (0.9 % below the radial one: the n = 4
-harmonic's share). Axisymmetric fold 691.9 mT, Fourier n = 1 onset 550.3 mT. Through the
+harmonic's share). Axisymmetric fold 691.9 mT, Fourier n = 1 onset 550.7 mT. Through the
 thickness the 3-D snap still converges: 4 cells through t (35,235 unknowns) give 555.3 mT at
 1 deg (2 cells, 32 x 6: loss of stability at 641 mT). Radially and around it is converged
 (2026-12-19, quadrants, 1 deg, `braille-sim dot3d --mesh-3d ... --no-pressure --no-indenter`):
@@ -34,10 +34,10 @@ thickness the 3-D snap still converges: 4 cells through t (35,235 unknowns) give
 290-560 s, one writing ramp 170-520 s (the machine's load varied 3-7 on 2 cores).
 
 Stage 4 (--loads), same production mesh, radial remanence unless named, load average 5-7:
-blocking force 59.43 mN against the axisymmetric 60.49 (-1.75 %), peak at 0.21 mm of travel
+blocking force 59.43 mN against the axisymmetric 60.50 (-1.77 %), peak at 0.21 mm of travel
 (0.217), no local snap, 338 s. B_c ON -> OFF at the axisymmetric dP = -0.45 P_cr = -32.70 kPa,
 1 deg: 298.1 mT radial, 296.9 mT quadrant (axisymmetric fold 381.9, Fourier n = 1 onset
-274.2), 405-523 s; at the 3-D model's own -0.45 P_cr = -26.51 kPa: 350.6 mT radial. Suction
+274.6), 405-523 s; at the 3-D model's own -0.45 P_cr = -26.51 kPa: 350.6 mT radial. Suction
 alone loses the state at P_cr = 58.91 kPa (bracket 58.906-58.938 kPa, 775 s), the symmetric
 branch included (no state past it with the stability unchecked either), 19 % below the
 axisymmetric fold (72.68 kPa) and 10 % below its n = 1 onset (65.27): not yet validated.

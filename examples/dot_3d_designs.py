@@ -18,9 +18,9 @@ dot3d_designs.png: each design's B_c at dP = 0 in 3-D against the axisymmetric f
 Fourier onset. The measured table is in issue 16's closing note and the README.
 
 Measured (2-core x86_64 VM, PARDISO, 2026-12-19; 3-D vs the first Fourier onset at dP = 0):
-(0.175, 0.15) 580.9 mT vs 579.1 (n = 1); (0.2, 0.15) 569.7 vs 550.3 (n = 1); (0.15, 0.175)
-609.7 vs 612.3 (n = 2; the 3-D relaxation stops short of the dimple); (0.1, 0.15) 279.7 mT
-(short of the dimple) where the Fourier check finds no onset before the 505.9 mT fold.
+(0.175, 0.15) 580.9 mT vs 579.7 (n = 1); (0.2, 0.15) 569.7 vs 550.7 (n = 1); (0.15, 0.175)
+609.7 vs 612.5 (n = 2; the 3-D relaxation stops short of the dimple); (0.1, 0.15) 279.7 mT
+(short of the dimple) where the Fourier check finds no onset before the 506.3 mT fold.
 """
 import argparse
 import dataclasses

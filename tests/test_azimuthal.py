@@ -222,10 +222,11 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
     axis, far below zero, where the shift-invert solve for the eigenvalue nearest zero does not
     look (it stays positive). The Cholesky sign check sees it (Sylvester's inertia), and
     ``path_stability`` reports it apart from the snap's onset. Mesh study (t = 0.2 mm,
-    lambda = 0.15, elements through t 4 / 6 / 8 / 12: onset of n = 2 at 68.0-72.0 / 65.9-66.7 /
+    lambda = 0.15, elements through t 4 / 6 / 8 / 12: onset of n = 2 at 69.38-69.42 /
+    66.44-66.47 / 64.70-64.74 / 63.43-63.68 kPa, between path points 68.0-72.0 / 65.9-66.7 /
     64.6-64.8 / 63.3-63.5 kPa, the smallest pole stretch there 0.514 / 0.553 / 0.555 / 0.475;
     issue 16's note)."""
-    from dotfe.asymmetric import path_stability
+    from dotfe.asymmetric import FACE_TOL, path_stability
     from dotfe.loading import critical_load
     from dotfe.stability import min_pole_stretch, participation_ratio
     from dotfe.fabrication import fabricate
@@ -234,9 +235,10 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
     ps = path_stability(fab, snap, "pressure", modes=(1, 2, 3))
     assert ps.mode == 1                                 # the snap's own onset is n = 1
     assert ps.surface_mode == 2
-    lo, hi = ps.surface_load                    # this mesh's bracket, in the mesh study below
-    assert lo == pytest.approx(68.0e3, rel=1e-2) and hi == pytest.approx(72.0e3, rel=1e-2)
-    k = next(i for i, p in enumerate(snap.path) if p.lam == hi)
+    lo, hi = ps.surface_load       # narrowed on states between two path points, to FACE_TOL
+    assert 0 < hi - lo <= 1.01 * FACE_TOL * hi
+    assert 68.0e3 <= lo < hi <= 72.0e3     # inside the bracket of path points this mesh gave
+    k = next(i for i, p in enumerate(snap.path) if p.lam >= hi)    # a path point past it
     u, dP = snap.path[k].u, -snap.path[k].lam
     fm = FourierModes(fab.model)
     assert not fm.stiffness_positive_definite(u, 2, dP) and fm.lowest_eigenvalue(u, 2, dP) > 0
@@ -273,15 +275,18 @@ def test_a_thick_dot_at_rest_has_the_face_mode_the_frequencies_do_not_show():
 
 
 @pytest.mark.parametrize("load", ["pressure", "field"])
-def test_the_sign_check_finds_the_onsets_the_eigen_solves_find(default_dot, monkeypatch, load):
-    """The Cholesky sign check only saves eigen-solves: with it disabled (every point then
-    decided by the eigenvalue nearest zero, as before it), the onsets are the same."""
+def test_the_onset_is_at_the_first_path_point_whose_eigenvalue_is_negative(default_dot, load):
+    """The check bisects the path for the first point where K_1 is indefinite (one Cholesky a
+    point). Scanning every path point from the start by the eigenvalue nearest zero instead
+    (an eigen-solve a point) finds the same first unstable point, and the located onset lies
+    between it and the point before."""
     from dotfe.asymmetric import path_stability
     from dotfe.loading import critical_load
     snap = critical_load(default_dot, default_dot.u_on, load)
-    fast = path_stability(default_dot, snap, load, modes=(1, 2, 3))
-    monkeypatch.setattr(FourierModes, "stiffness_positive_definite", lambda *a, **k: False)
-    slow = path_stability(default_dot, snap, load, modes=(1, 2, 3))
-    assert fast.mode is not None                                # an onset to compare
-    assert (fast.mode, fast.unstable_at_start) == (slow.mode, slow.unstable_at_start)
-    assert fast.load == pytest.approx(slow.load, rel=1e-7)
+    ps = path_stability(default_dot, snap, load, modes=(1,))
+    assert ps.mode == 1
+    fm = FourierModes(default_dot.model)
+    suction = -1.0 if load == "pressure" else 0.0      # dP = -lam drives a suction snap
+    k = next(k for k, p in enumerate(snap.path)
+             if fm.lowest_eigenvalue(p.u, 1, suction * p.lam) < 0)
+    assert snap.path[k - 1].lam < abs(ps.load) < snap.path[k].lam

@@ -31,8 +31,8 @@ def test_shipped_surface_loads_verifies_and_covers_the_paper_grid(shipped):
     # the default design as `braille-sim dot` computes it (README: h 0.4219 mm, B_c 691.9 mT)
     assert dot.height == pytest.approx(0.4219e-3, abs=1e-7)
     assert dot.critical_field(0.0, threshold="axisymmetric") == pytest.approx(0.6919, abs=1e-4)
-    # and its effective threshold, the n = 1 onset (README: 550.3 mT, `dot` prints it)
-    assert dot.critical_field(0.0) == pytest.approx(0.5503, abs=1e-4)
+    # and its effective threshold, the n = 1 onset (README: 550.7 mT, `dot` prints it)
+    assert dot.critical_field(0.0) == pytest.approx(0.5507, abs=1e-4)
 
 
 def test_shipped_surface_matches_the_configuration_it_records(shipped):

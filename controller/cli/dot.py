@@ -1,5 +1,6 @@
 """``braille-sim dot``: characterize one dot by finite elements."""
 import json
+import os
 import sys
 
 from controller.cli.common import add_config, number, output_dir, output_file, positive_float, say
@@ -7,6 +8,8 @@ from dotfe.design import DotDesign
 
 MAX_SWEEP_LEVELS = 101       # a sweep of more levels is hours of FE work: refused
 MAX_MODES = 32
+# the four dP = 0 steps after fabrication take 0.6-1.3 s each: a third process buys little
+DEFAULT_WORKERS = min(2, os.cpu_count() or 1)
 
 
 def register(sub):
@@ -33,6 +36,9 @@ def register(sub):
     p.add_argument("--modes", type=int, default=8, metavar="N",
                    help="check the ON state and the writing and suction paths against azimuthal "
                         "Fourier modes n = 1..N (0: skip); default 8")
+    p.add_argument("--workers", type=int, default=DEFAULT_WORKERS, metavar="N",
+                   help="processes for the steps after fabrication, which are independent "
+                        f"(default {DEFAULT_WORKERS}: this machine's cores, at most 2)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--save", metavar="FILE", help="save the full characterization (JSON)")
     p.add_argument("--plot", metavar="DIR", help="write PNG figures of the curves into DIR")
@@ -63,6 +69,8 @@ def run(args):
         raise ValueError(f"--sweep needs 0 (none) or 2 to {MAX_SWEEP_LEVELS} levels")
     if not 0 <= args.modes <= MAX_MODES:
         raise ValueError(f"--modes needs 0 (skip) or a number of modes up to {MAX_MODES}")
+    if args.workers < 1:
+        raise ValueError("--workers must be at least 1")
     if args.save:
         output_file("--save", args.save)
     if args.plot:
@@ -70,7 +78,7 @@ def run(args):
     mesh.elements_along_radius(design)       # an absurd D/t is refused here, not run for hours
     result = characterize(design, cfg.material, mesh, pressures_kPa=args.pressure_kPa,
                           sweep_levels=args.sweep, azimuthal_modes=args.modes,
-                          progress=say)      # on stderr: with --json too
+                          progress=say, workers=args.workers)      # on stderr: with --json too
     if args.save:
         result.save(args.save)
         print(f"wrote {args.save}", file=sys.stderr)
