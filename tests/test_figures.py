@@ -66,7 +66,8 @@ def test_the_design_map_gives_wrinkled_and_failed_designs_their_own_categories()
     """On the shipped surface: (0.375 mm, 0.2) wrinkles yet its axisymmetric numbers meet
     every limit (it was drawn as meeting all three); it is now "wrinkles" and in no "meets"
     set. A plate that does not buckle (0.2 mm, 0.05) is "not bistable"; a solver stall
-    (0.125 mm, 0.175) is "FE failed". Each design has at most one category."""
+    (0.025 mm, 0.175: the indentation's path) is "FE failed". Each design has at most one
+    category."""
     from cell.design_plots import design_map_values, map_category
     from cell.design_space import design_space
     from dotfe.surface import ResponseSurface
@@ -77,7 +78,7 @@ def test_the_design_map_gives_wrinkled_and_failed_designs_their_own_categories()
     assert map_category(wrinkled).startswith("wrinkles")
     assert all((0.2, 0.375) not in pts for pts in v["meets"].values())
     assert map_category(space.at(0.2, 0.05)).startswith("not bistable")
-    assert map_category(space.at(0.125, 0.175)) == "FE failed"
+    assert map_category(space.at(0.025, 0.175)) == "FE failed"
     placed = [p for pts in v["categories"].values() for p in pts]
     assert len(placed) == len(set(placed))
     failed = [p for p in space.points if p.status == "failed"]
