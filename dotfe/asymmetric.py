@@ -219,6 +219,7 @@ class _PathModes:
         is not confined to the face (participation at least FACE_MODE_PARTICIPATION)."""
         def unstable(*args):
             value, phi = self.fm.lowest_mode(*args)
+            self.cache.setdefault(("eigenvalue", k, n), value)   # the crossing needs it too
             return value < 0 and participation_ratio(phi) >= FACE_MODE_PARTICIPATION
         return self._at("shell", k, n, unstable)
 
