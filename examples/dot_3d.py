@@ -26,8 +26,12 @@ unknowns; axisymmetric production mesh 6 x 26 P2): h 0.4474 / 0.4193 mm (mid / t
 law of an unstable-symmetric bifurcation: 3.1, 4.7, 7.5, 11.9 mT, x 1.59 per doubling,
 2^(2/3) = 1.587); quadrant remanence at 1 deg 569.7 mT (0.9 % below the radial one: the n = 4
 harmonic's share). Axisymmetric fold 691.9 mT, Fourier n = 1 onset 550.7 mT. Through the
-thickness the 3-D snap still converges: 4 cells through t (35,235 unknowns) give 555.3 mT at
-1 deg (2 cells, 32 x 6: loss of stability at 641 mT). Radially and around it is converged
+thickness the 3-D snap still converges (2026-12-20, radial remanence, 1 deg, 48 x 10 x N):
+N = 3 / 4 / 5 / 6 cells (27,405 / 35,235 / 43,065 / 50,895 unknowns) give 574.7 / 555.3 /
+544.4 / 537.8 mT, h_mid 0.4474 / - / 0.4499 / 0.4503 mm (2 cells, 32 x 6: loss of stability at
+641 mT); the axisymmetric n = 1 onset with N = 4 / 6 / 8 / 12 elements through t falls the
+same way, 568.0 / 550.75 / 543.8 / 538.2 mT (fold 701.9 / 691.9 / 686.8 / 681.5), and at
+equal N the 3-D snap at 1 deg lies 2.2-2.4 % below it (N = 4, 6). Radially and around it is converged
 (2026-12-19, quadrants, 1 deg, `braille-sim dot3d --mesh-3d ... --no-pressure --no-indenter`):
 48 x 10 x 3 569.7 mT, 48 x 14 x 3 (35,637 unknowns) 568.75 (-0.16 %), 64 x 10 x 3 (39,081)
 569.7 (0.0 %), h within 0.04 %; through t it is not (3 -> 4 cells: -3.4 %). Fabrication

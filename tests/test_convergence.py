@@ -6,6 +6,12 @@ element split in two both ways: 12 through t), at the default design t = 0.2 mm,
 Measured on this machine (closing note of issue 2): h changes 0.06 %, B_c 1.5 %, F 0.35 %,
 under the issue's 2 %. (With 4 through t, B_c changed 2.2 % on refining: why the production
 mesh has 6.)
+
+Two levels understate the error where convergence is slow, and through t it is: the fold
+with 4 / 6 / 8 / 12 elements is 701.9 / 691.9 / 686.8 / 681.5 mT and the first Fourier onset
+568.0 / 550.75 / 543.8 / 538.2 mT (2026-12-20), which a three-point Richardson fit puts at
+669.3 (order 0.9) and 532.4 mT (order 1.7): the production mesh is 3.4 % above both limits
+(README, "Through the thickness"). This test holds the two-level bound.
 """
 import pytest
 
