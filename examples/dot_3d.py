@@ -26,7 +26,7 @@ unknowns; axisymmetric production mesh 6 x 26 P2): h 0.4474 / 0.4193 mm (mid / t
 law of an unstable-symmetric bifurcation: 3.1, 4.7, 7.5, 11.9 mT, x 1.59 per doubling,
 2^(2/3) = 1.587); quadrant remanence at 1 deg 569.7 mT (0.9 % below the radial one: the n = 4
 harmonic's share). Axisymmetric fold 691.9 mT, Fourier n = 1 onset 550.7 mT. Through the
-thickness the 3-D snap still converges (2026-12-20, radial remanence, 1 deg, 48 x 10 x N):
+thickness the 3-D snap is still converging (2026-12-20, radial remanence, 1 deg, 48 x 10 x N):
 N = 3 / 4 / 5 / 6 cells (27,405 / 35,235 / 43,065 / 50,895 unknowns) give 574.7 / 555.3 /
 544.4 / 537.8 mT, h_mid 0.4474 / - / 0.4499 / 0.4503 mm (2 cells, 32 x 6: loss of stability at
 641 mT); the axisymmetric n = 1 onset with N = 4 / 6 / 8 / 12 elements through t falls the
