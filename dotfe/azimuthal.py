@@ -176,7 +176,7 @@ class FourierModes:
         """r, z, dr/dS of the state on the bottom face, at the facet quadrature points."""
         plate, fb = self.model.plate, self.bottom
         u2 = plate.bottom.interpolate(u0)
-        x = fb.global_coordinates().value
+        x = np.asarray(fb.global_coordinates())
         t = np.array([-fb.normals[1], fb.normals[0]])
         dr = t[0] * (1.0 + u2.grad[0][0]) + t[1] * u2.grad[0][1]
         return x[0] + u2[0], x[1] + u2[1], dr

@@ -78,7 +78,8 @@ def mirrored_tensor_mesh(r, z):
                 tris += [(a, b, c), (a, c, d)]
             else:
                 tris += [(a, b, d), (b, c, d)]
-    return MeshTri(p, np.array(tris, dtype=np.int64).T)
+    # row-major, as skfem keeps it (it would copy a transposed array and log a warning)
+    return MeshTri(p, np.ascontiguousarray(np.array(tris, dtype=np.int64).T))
 
 
 def build_plate_mesh(design, spec, imperfection=0.0):
