@@ -318,19 +318,32 @@ class Tracer:
 
 
 def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, opts=NewtonOptions(),
-                   first=None):
+                   first=None, bifurcation=None):
     """Natural-parameter stepping lam_from -> lam_to with secant predictor and cut-backs.
 
     ``first`` (a fraction of the span) caps the first step: a path that bifurcates early must be
-    entered in small steps, or Newton lands on another branch.
+    entered in small steps, or Newton lands on another branch. A step grows by half after one
+    that took at most 3 Newton iterations.
+
+    ``bifurcation`` (a fraction of the span: where the caller knows the path bifurcates, as
+    fabrication's buckling onset) starts the path along its tangent (``equilibrium_rate``) and
+    caps the steps at an eighth of it (and at 1 / steps) up to twice it; past that, on the
+    branch taken, a step grows after 4 iterations too: 4 is the usual count of a close guess
+    (three corrections and the one that shows convergence), so without it a step would never
+    grow there.
     """
     span = lam_to - lam_from
     h = 1.0 / steps if first is None else min(1.0 / steps, first)
     s, u_prev, s_prev = 0.0, None, None
     u = problem.impose(u, lam_from)
+    rate = None if bifurcation is None else equilibrium_rate(problem, u, lam_from)
     while s < 1.0 - 1e-12:
-        h = min(h, 1.0 - s)
-        guess = u if u_prev is None else u + (u - u_prev) * (h / (s - s_prev))
+        careful = bifurcation is not None and s < 2 * bifurcation
+        h = min(h, 1.0 - s, min(bifurcation / 8, 1.0 / steps) if careful else np.inf)
+        if u_prev is not None:
+            guess = u + (u - u_prev) * (h / (s - s_prev))
+        else:
+            guess = u if rate is None else u + rate * (h * span)
         try:
             u_new, its = newton(problem, guess, lam_from + (s + h) * span, opts)
         except (FloatingPointError, RuntimeError, ValueError) as err:
@@ -340,6 +353,25 @@ def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, op
                     f"stepping stalled at {lam_from + s * span:.6g} (towards {lam_to:.6g}): {err}")
             continue
         u_prev, s_prev, u, s = u, s, u_new, s + h
-        if its <= 3:
+        if its <= 3 or (its == 4 and bifurcation is not None and s >= 2 * bifurcation):
             h *= 1.5
     return u
+
+
+def equilibrium_rate(problem, u, lam):
+    """du/dlam along the equilibrium path at a converged (u, lam): K_ff v_f = -dr/dlam, the held
+    dofs moving at their rate; zero where the tangent is singular. Without it the first step of
+    a push moves only the held dofs: an edge pushed in with the plate left where it was
+    distorts the edge elements (det F 0.4 at the default design), and Newton took 30 halved
+    iterations to recover."""
+    _, K, r_lam = problem.linearized(u, lam)
+    rate = np.zeros(problem.ndofs)
+    rate[problem.fixed] = problem.fixed1
+    try:
+        v = -problem.factorize(K).solve(r_lam)
+    except FloatingPointError:
+        return np.zeros(problem.ndofs)
+    if not np.all(np.isfinite(v)):
+        return np.zeros(problem.ndofs)
+    rate[problem.free] = v
+    return rate

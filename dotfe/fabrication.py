@@ -138,11 +138,15 @@ def fabricate(design, material, mesh_spec, steps=16, newton_iterations=14):
     w0 = mesh_spec.imperfection_ratio * design.thickness
     imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
     problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
-    # enter the buckling in small steps: half the thin-plate onset strain
-    first = 0.5 * buckling_onset_strain(design) / design.edge_compression_strain
+    # enter the buckling in small steps: the thin-plate onset strain, as a fraction of the push.
+    # Where the push ends within two onsets (thick plates) the whole push is near the onset, and
+    # the larger steps past it changed three thick dots' heights by up to 0.3 % and needed
+    # retries in four: there the first step is only capped
+    onset = buckling_onset_strain(design) / design.edge_compression_strain
     opts = NewtonOptions(max_iterations=newton_iterations)
-    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, first=first,
-                       opts=opts)
+    stepping = dict(bifurcation=onset) if onset < 0.5 else dict(first=0.5 * onset)
+    u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, opts=opts,
+                       **stepping)
     # carry the current positions to the flat reference: u_flat = x - X_flat at every dof location
     flat = DotModel(build_plate_mesh(design, mesh_spec), material)
     plate = flat.plate

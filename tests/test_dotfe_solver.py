@@ -18,6 +18,7 @@ from dotfe.loading import _tangent
 from dotfe.material import stress_and_tangent
 from dotfe.reading import _Indenter
 from dotfe.continuation import Problem
+from dotfe.design import DotDesign, Material, MeshSpec
 
 
 def _dense_free(problem, K):
@@ -109,3 +110,33 @@ def test_mode_volume_hessian_matches_the_form(default_dot, n):
     fast = fm._volume_hessian(default_dot.u_on, n)
     form = fm.volume_hessian_by_form(default_dot.u_on, n)
     assert abs(fast - form).max() <= 1e-12 * abs(form).max()
+
+
+def test_the_push_starts_along_its_tangent_and_lands_on_the_same_dot(monkeypatch):
+    """Fabrication's push (``step_parameter`` with ``bifurcation``) starts along the path's
+    tangent, crosses the buckling onset in eighths of it and then grows its steps after 4
+    Newton iterations as well as 3. The dot it makes is the same equilibrium as the old
+    stepping's (the first step predicted as zero and capped at half the onset, steps growing
+    after 3 iterations only): within the Newton tolerance (1e-8 t per correction; 1e-7 t
+    allowed for the two solves), in fewer residual assemblies."""
+    import dotfe.continuation as continuation
+    from dotfe import fabrication
+    assemblies = []
+    linearized = continuation.Problem.linearized
+
+    def counted(self, *args):
+        assemblies.append(1)
+        return linearized(self, *args)
+    monkeypatch.setattr(continuation.Problem, "linearized", counted)
+
+    def old_stepping(*args, bifurcation, **kwargs):
+        return continuation.step_parameter(*args, first=0.5 * bifurcation, **kwargs)
+    design, runs = DotDesign(thickness=0.1e-3), []
+    for stepping in (old_stepping, continuation.step_parameter):
+        monkeypatch.setattr(fabrication, "step_parameter", stepping)
+        assemblies.clear()
+        fab = fabrication.fabricate(design, Material(), MeshSpec(4, 2.0))
+        runs.append((fab.u_on, len(assemblies)))
+    (u_old, n_old), (u_new, n_new) = runs
+    assert np.max(np.abs(u_new - u_old)) <= 1e-7 * design.thickness
+    assert n_new < 0.8 * n_old
