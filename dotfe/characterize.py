@@ -21,7 +21,8 @@ from dotfe.fabrication import fabricate
 from dotfe.forked import run_tasks
 from dotfe.loading import critical_load, pressurize
 from dotfe.reading import blocking_force
-from dotfe.retry import CAREFUL_FABRICATION, CAREFUL_TRACE, StepFailed, run_step
+from dotfe.retry import (CAREFUL_FABRICATION, CAREFUL_INDENTATION, CAREFUL_TRACE, StepFailed,
+                         run_step)
 from dotfe.stability import min_pole_stretch
 
 
@@ -262,7 +263,7 @@ def _field(fab, fm, modes, res, run):
 
 
 def _reading(fab, fm, modes, res, run):
-    ind = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_TRACE)
+    ind = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_INDENTATION)
     if ind is not None:
         res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
         res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
@@ -335,7 +336,7 @@ def _pressure_level(fab, fm, modes, p, res, run):
         _check(run, fab, fm, modes, res, "writing", snap, p)
     if p > 0:
         ind = run(f"blocking_force at {p:g} kPa", blocking_force, fab, u, p * 1e3,
-                  careful=CAREFUL_TRACE)
+                  careful=CAREFUL_INDENTATION)
         if ind is not None:
             res.force_sweep_pressure_kPa.append(p)
             res.force_sweep_blocking_force_mN.append(round(ind.blocking_force * 1e3, 4))

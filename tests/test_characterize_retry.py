@@ -90,3 +90,30 @@ def test_errors_that_are_not_numerical_trouble_pass_through():
     with pytest.raises(ValueError):
         _Run(res, None)("fabrication", bad_input, careful={"fine": True})
     assert res.failures == [] and res.retried == []
+
+
+@pytest.mark.parametrize("level_kPa", [None, 5.0])
+def test_the_indentation_path_is_not_retried(monkeypatch, level_kPa):
+    """``retry.CAREFUL_INDENTATION``: a stalled blocking-force path is recorded at its first
+    stall (16 of 16 stalled again at the same force on the shipped surface's retries)."""
+    import importlib
+    import types
+    characterize = importlib.import_module("dotfe.characterize")   # the package exports the function
+    calls = []
+
+    def stalls(*args, **kwargs):
+        calls.append(kwargs)
+        raise ContinuationFailure("path stalled at lam = 0.0046")
+    monkeypatch.setattr(characterize, "blocking_force", stalls)
+    monkeypatch.setattr(characterize, "pressurize", lambda fab, u, p: u)
+    monkeypatch.setattr(characterize, "critical_load", lambda *a, **k: None)
+    fab = types.SimpleNamespace(u_on=object(), heights=lambda u=None: (0.4e-3, 0.38e-3))
+    res = _result()
+    if level_kPa is None:
+        characterize._reading(fab, None, (), res, _Run(res, None))
+        name = "blocking_force"
+    else:
+        characterize._pressure_level(fab, None, (), level_kPa, res, _Run(res, None))
+        name = f"blocking_force at {level_kPa:g} kPa"
+    assert calls == [{}]
+    assert res.failures == [f"{name}: path stalled at lam = 0.0046"]
