@@ -139,9 +139,9 @@ def fabricate(design, material, mesh_spec, steps=16, newton_iterations=14):
     imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
     problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
     # enter the buckling in small steps: the thin-plate onset strain, as a fraction of the push.
-    # Where the push ends within two onsets (thick plates) the whole push is near the onset, and
-    # the larger steps past it changed three thick dots' heights by up to 0.3 % and needed
-    # retries in four: there the first step is only capped
+    # Where the push ends within two onsets (thick plates) the whole push is near the onset:
+    # there the tangent start and the larger steps changed two heights by 0.3-0.7 % and made
+    # three more designs need the careful retry, so only the first step is capped
     onset = buckling_onset_strain(design) / design.edge_compression_strain
     opts = NewtonOptions(max_iterations=newton_iterations)
     stepping = dict(bifurcation=onset) if onset < 0.5 else dict(first=0.5 * onset)

@@ -98,7 +98,8 @@ def test_the_indentation_path_is_not_retried(monkeypatch, level_kPa):
     stall (16 of 16 stalled again at the same force on the shipped surface's retries)."""
     import importlib
     import types
-    characterize = importlib.import_module("dotfe.characterize")   # the package exports the function
+    # the module (the package exports the function of the same name)
+    characterize = importlib.import_module("dotfe.characterize")
     calls = []
 
     def stalls(*args, **kwargs):
