@@ -20,7 +20,9 @@ Fourier onset. The measured table is in issue 16's closing note and the README.
 Measured (2-core x86_64 VM, PARDISO, 2026-12-19; 3-D vs the first Fourier onset at dP = 0):
 (0.175, 0.15) 580.9 mT vs 579.7 (n = 1); (0.2, 0.15) 569.7 vs 550.7 (n = 1); (0.15, 0.175)
 609.7 vs 612.5 (n = 2; the 3-D relaxation stops short of the dimple); (0.1, 0.15) 279.7 mT
-(short of the dimple) where the Fourier check finds no onset before the 506.3 mT fold.
+(short of the dimple) where the Fourier check finds no onset before the 506.3 mT fold. On
+48 x 10 x 6 (``--mesh-3d 48 10 6 --no-pressure --no-indenter``, 2026-12-20): 551.9, 533.4,
+554.7 (short of the dimple) and 268.7 mT (into the dimple), 3.1-9.4 % below the onsets.
 """
 import argparse
 import dataclasses
