@@ -8,6 +8,8 @@
 - ``assembly.element_arrays`` (the loops over B's non-zeros) against the einsum contraction
   F = I + B u, f = B^T P dV, k = B^T A B dV with the material's own P and A.
 - ``azimuthal``'s compiled volume Hessian of mode n against the skfem form.
+- Fabrication's push (``continuation.step_parameter`` with ``bifurcation``) against the old
+  stepping: the same dot to the Newton tolerance, in fewer assemblies.
 """
 import numpy as np
 import pytest
