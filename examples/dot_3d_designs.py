@@ -4,8 +4,8 @@ For (t, lambda) = (0.1, 0.15), (0.175, 0.15), (0.2, 0.15), (0.15, 0.175) at D = 
 3-D protocol of ``braille-sim dot3d`` (quadrant remanence, field tilted 1 degree, 48 x 10 x 3
 27-node hexes, half model; ``dotfe.solid3d.characterize``) and the axisymmetric
 characterization on its production mesh: h, B_c ON -> OFF at dP = 0 and at dP = -0.45 P_cr (the
-axisymmetric P_cr: the 3-D P_cr is not validated), P_cr and F, with the axisymmetric fold and the
-first Fourier onset beside each 3-D number. A 3-D run takes 22-42 minutes here, so the 3-D side
+axisymmetric P_cr: the 3-D P_cr on 3 cells is a mesh's), P_cr and F, with the axisymmetric fold
+and the first Fourier onset beside each 3-D number. A 3-D run takes 22-42 minutes here, so the 3-D side
 is read from saved ``braille-sim dot3d --json`` outputs by default:
 
     braille-sim dot3d --thickness-mm T --prestretch L --assist-pressure-kPa P --json \
@@ -91,7 +91,7 @@ def _row(t_mm, lam, d3, ax):
             f"  P_cr             {d3.get('critical_pressure_kPa') or float('nan'):.2f} kPa "
             f"(path fold {d3.get('pressure_fold_kPa') or float('nan'):.2f})  fold "
             f"{ax['P_cr_fold_kPa']:.2f}, onset {_num(ax['P_cr_onset_kPa'], 2)}  "
-            "(3-D not validated)",
+            "(3-D on 3 cells: a mesh's)",
             f"  F                {d3.get('blocking_force_mN') or float('nan'):.2f} mN  "
             f"axisymmetric {ax['F_mN']:.2f} ({_pct(d3.get('blocking_force_mN'), ax['F_mN'])})"]
 
