@@ -330,16 +330,23 @@ def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, op
     caps the steps at an eighth of it (and at 1 / steps) up to twice it; past that, on the
     branch taken, a step grows after 4 iterations too: 4 is the usual count of a close guess
     (three corrections and the one that shows convergence), so without it a step would never
-    grow there.
+    grow there. Where the span ends within two bifurcations the whole path is near it, and only
+    the first step is capped, at half of it: at fabrication's thick plates the tangent start
+    and the larger steps changed two heights by 0.3-0.7 % and made three more designs need the
+    careful retry.
     """
+    if bifurcation is not None and 2 * bifurcation >= 1.0:
+        first, bifurcation = 0.5 * bifurcation, None
     span = lam_to - lam_from
     h = 1.0 / steps if first is None else min(1.0 / steps, first)
     s, u_prev, s_prev = 0.0, None, None
     u = problem.impose(u, lam_from)
-    rate = None if bifurcation is None else equilibrium_rate(problem, u, lam_from)
+    rate, smooth_from, cap = None, np.inf, np.inf
+    if bifurcation is not None:
+        rate = equilibrium_rate(problem, u, lam_from)
+        smooth_from, cap = 2 * bifurcation, min(bifurcation / 8, 1.0 / steps)
     while s < 1.0 - 1e-12:
-        careful = bifurcation is not None and s < 2 * bifurcation
-        h = min(h, 1.0 - s, min(bifurcation / 8, 1.0 / steps) if careful else np.inf)
+        h = min(h, 1.0 - s, cap if s < smooth_from else np.inf)
         if u_prev is not None:
             guess = u + (u - u_prev) * (h / (s - s_prev))
         else:
@@ -353,7 +360,7 @@ def step_parameter(problem, u, lam_from, lam_to, steps=10, min_fraction=1e-4, op
                     f"stepping stalled at {lam_from + s * span:.6g} (towards {lam_to:.6g}): {err}")
             continue
         u_prev, s_prev, u, s = u, s, u_new, s + h
-        if its <= 3 or (its == 4 and bifurcation is not None and s >= 2 * bifurcation):
+        if its <= 3 or (its == 4 and s >= smooth_from):
             h *= 1.5
     return u
 

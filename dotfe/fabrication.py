@@ -138,15 +138,11 @@ def fabricate(design, material, mesh_spec, steps=16, newton_iterations=14):
     w0 = mesh_spec.imperfection_ratio * design.thickness
     imperfect = DotModel(build_plate_mesh(design, mesh_spec, imperfection=w0), material)
     problem = clamped_problem(imperfect, design, _elastic(imperfect), fraction=None)
-    # enter the buckling in small steps: the thin-plate onset strain, as a fraction of the push.
-    # Where the push ends within two onsets (thick plates) the whole push is near the onset:
-    # there the tangent start and the larger steps changed two heights by 0.3-0.7 % and made
-    # three more designs need the careful retry, so only the first step is capped
+    # enter the buckling in small steps: the thin-plate onset strain, as a fraction of the push
     onset = buckling_onset_strain(design) / design.edge_compression_strain
     opts = NewtonOptions(max_iterations=newton_iterations)
-    stepping = dict(bifurcation=onset) if onset < 0.5 else dict(first=0.5 * onset)
     u = step_parameter(problem, np.zeros(imperfect.ndofs), 0.0, 1.0, steps=steps, opts=opts,
-                       **stepping)
+                       bifurcation=onset)
     # carry the current positions to the flat reference: u_flat = x - X_flat at every dof location
     flat = DotModel(build_plate_mesh(design, mesh_spec), material)
     plate = flat.plate
