@@ -6,10 +6,15 @@
 - Writing, suction and reading paths: along the axisymmetric path up to its limit point, the
   first state at which some n >= 1 goes unstable. The critical load is then where that mode's
   eigenvalue crosses zero (located on states solved between path points) and the axisymmetric
-  value is only an upper bound. Each n is checked at the fold (the point of largest load)
-  first, by the sign of a Cholesky of K_n (M_n is positive definite, so by Sylvester's inertia
-  K_n is positive definite exactly when every omega^2 > 0); only where K_n is indefinite there
-  is the first indefinite path point bisected for (K_n is taken to stay indefinite once it is).
+  value is only an upper bound. Each n is checked along the path from its first point, by the
+  sign of a Cholesky of K_n (M_n is positive definite, so by Sylvester's inertia K_n is
+  positive definite exactly when every omega^2 > 0), until it first turns indefinite; then the
+  skipped points before are bisected. Checking the fold alone is not enough: a mode can go
+  unstable and stable again before the fold (at t = 0.1 mm, lambda = 0.15 n = 3 is unstable on
+  the writing path from 443.6 mT and stable again at the 506.3 mT fold; the 3-D model snaps at
+  445.0 mT). The points checked are spaced by at least CHECK_SPACING of the fold's load, and
+  the scan stops where no later crossing can come before an onset found; a window narrower
+  than the spacing is not seen.
 - There the eigenvalue nearest zero tells what turned it: negative, the mode itself has just
   crossed zero (an onset); not negative, the negative eigenvalue lies far below zero, a mode
   confined to the first element at the axis of the compressed concave face, which the
@@ -106,7 +111,8 @@ class PathStability:
     # a mode confined to the compressed face near the pole: K_n indefinite far below zero while
     # the eigenvalue nearest zero is not negative (``FourierModes.stiffness_positive_definite``);
     # the first such n along the path and the loads of the last path point without it and the first with it
-    # (0, 0 where the path's first state has it already). Not an onset of the snap: reported.
+    # (0, 0 where the path's first state has it already). Not an onset of the snap: reported
+    # where it comes before the first onset (past that the path is not the dot's).
     surface_mode: int = None
     surface_load: tuple = None
 
@@ -241,25 +247,53 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
         tracer = None
     fold = int(np.argmax([abs(p.lam) for p in path]))
     result, onsets, faces = PathStability(), [], []
-    for n in modes:
-        if probe.definite(fold, n):
-            continue                                # K_n definite up to the fold: stable
-        lo = hi = 0
-        if probe.definite(0, n):
-            lo, hi = _bisect(lambda k: probe.definite(k, n), 0, fold)
-        # where K_n turns indefinite, a negative eigenvalue nearest zero whose mode spans the
-        # shell is the mode's own, just crossed; otherwise it is a mode of the compressed face
-        # (confined to a few elements, or far below zero while the one nearest it is not
-        # negative), and past it the eigenvalue nearest zero is no longer n's to follow
-        if not probe.shell_mode_unstable(hi, n):
-            faces.append((lo, hi, n))
-        elif hi == 0:
-            result.unstable_at_start += (n,)        # not an onset on this path
-        else:
-            onsets.append((lo, hi, n))
+    # the least |load| at or past each point: no crossing after point k can come below it
+    floor = np.minimum.accumulate([abs(p.lam) for p in path[fold::-1]])[::-1]
+    checked = _spaced(path, fold)
+    pending = list(modes)
+    for before, k in zip([0] + checked[:-1], checked):
+        # a crossing between the checked points before and k lies at or above floor[before]
+        if onsets and floor[before] >= min(max(abs(path[lo].lam), abs(path[hi].lam))
+                                           for lo, hi, _ in onsets):
+            break                                   # no later onset can come first
+        for n in [n for n in pending if not probe.definite(k, n)]:
+            pending.remove(n)
+            lo, hi = (0, 0) if k == 0 else _bisect(lambda j: probe.definite(j, n), before, k)
+            _classify(probe, n, lo, hi, result, onsets, faces)
     _first_onset(result, path, tracer, probe, onsets)
     _earliest_face(result, path, tracer, probe, faces)
     return result
+
+
+CHECK_SPACING = 0.025     # path points checked at least this far apart in load (of the fold's)
+
+
+def _spaced(path, fold, spacing=CHECK_SPACING):
+    """The path indices up to the fold that the check factorizes at: the first, the fold, and
+    between them each point whose load lies at least ``spacing`` of the fold's load from the
+    last one kept (the points of a path crowd where its steps are cut, near the fold and where
+    the indenter's contact grows). A window in which a mode is unstable that is narrower than
+    the spacing can pass between them unseen."""
+    step = spacing * abs(path[fold].lam)
+    kept = [0]
+    for k in range(1, fold):
+        if abs(path[k].lam - path[kept[-1]].lam) >= step:
+            kept.append(k)
+    return kept + ([fold] if fold else [])
+
+
+def _classify(probe, n, lo, hi, result, onsets, faces):
+    """Mode n, K_n definite at path point lo and not at hi (or at the path's first point,
+    lo = hi = 0): where it turns indefinite, a negative eigenvalue nearest zero whose mode spans
+    the shell is the mode's own, just crossed; otherwise it is a mode of the compressed face
+    (confined to a few elements, or far below zero while the one nearest it is not negative),
+    and past it the eigenvalue nearest zero is no longer n's to follow."""
+    if not probe.shell_mode_unstable(hi, n):
+        faces.append((lo, hi, n))
+    elif hi == 0:
+        result.unstable_at_start += (n,)            # not an onset on this path
+    else:
+        onsets.append((lo, hi, n))
 
 
 def _first_onset(result, path, tracer, probe, onsets):

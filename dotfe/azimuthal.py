@@ -127,6 +127,7 @@ class FourierModes:
         self._facet_pattern = CsrPattern(self.bottom.element_dofs, self.basis.N)
         self._facet_values = None
         self._last_state = (None, None)
+        self._last_powers = (None, None)
         self._last_reduced = (None, {})     # the last state's K_n, by (n, pressure)
 
     def _state(self, u0):
@@ -141,22 +142,54 @@ class FourierModes:
         return self._last_state[1]
 
     def stiffness(self, u0, n, pressure=0.0):
-        """K_n (csr, 3-component dofs a, b, c) at state u0 (the axisymmetric dofs)."""
-        Ac, As = self._state(u0)
+        """K_n (csr, 3-component dofs a, b, c) at state u0 (the axisymmetric dofs). B_n is
+        linear in n (B_n = B_0 + n B'), so for n >= 1 the element matrices are P + n Q + n^2 S,
+        the three computed once per state (``stiffness_by_mode`` assembles one n directly)."""
+        if n == 0:
+            return self.stiffness_by_mode(u0, 0, pressure)
+        P, Q, S = self._in_powers_of_n(u0)
+        Kn = self._pattern.matrix(P + n * Q + (n * n) * S)
+        if pressure:
+            Kn = Kn - pressure * self._volume_hessian(u0, n)
+        return Kn
+
+    def stiffness_by_mode(self, u0, n, pressure=0.0):
+        """K_n assembled from mode n's own B_n (the definition ``stiffness`` expands in n)."""
+        Kn = self._pattern.matrix(self._element_matrices(u0, *self._mode_gradients(n), n))
+        if pressure:
+            Kn = Kn - pressure * self._volume_hessian(u0, n)
+        return Kn
+
+    def _mode_gradients(self, n):
         if n not in self._gradients:
             # laid out (element, point, component, function) for the compiled element loop
             self._gradients[n] = tuple(np.ascontiguousarray(B.transpose(2, 3, 0, 1))
                                        for B in _mode_gradients(self.basis, n))
-        Bc, Bs = self._gradients[n]
+        return self._gradients[n]
+
+    def _element_matrices(self, u0, Bc, Bs, n):
+        """pi int (B_c^T A_c B_c + B_s^T A_s B_s) R dR dZ per element (2 pi and B_c alone for
+        n = 0), for the state's tangents."""
+        Ac, As = self._state(u0)
         weight = (2.0 if n == 0 else 1.0) * np.pi * self._dV
         ke = np.zeros((Bc.shape[0], Bc.shape[3], Bc.shape[3]))
         quadratic_element_matrices(Bc, Ac, weight, ke)
         if n:
             quadratic_element_matrices(Bs, As, weight, ke)
-        Kn = self._pattern.matrix(ke)
-        if pressure:
-            Kn = Kn - pressure * self._volume_hessian(u0, n)
-        return Kn
+        return ke
+
+    def _in_powers_of_n(self, u0):
+        """(P, Q, S) with K_n's element matrices P + n Q + n^2 S (n >= 1), those of the last
+        state kept: with B' = B_1 - B_0, P is B_0's, S is B''s, and Q = K_1 - P - S."""
+        key = u0.tobytes()
+        if self._last_powers[0] != key:
+            B0, B1 = self._mode_gradients(0), self._mode_gradients(1)
+            dB = tuple(np.ascontiguousarray(b1 - b0) for b0, b1 in zip(B0, B1))
+            P = self._element_matrices(u0, *B0, 1)        # B_0 with n >= 1's weight and groups
+            S = self._element_matrices(u0, *dB, 1)
+            Q = self._element_matrices(u0, *B1, 1) - P - S
+            self._last_powers = (key, (P, Q, S))
+        return self._last_powers[1]
 
     def from_axisymmetric(self, component):
         """For each dof of the model's (r, z) basis component 0 (r) or 1 (z), the matching a or
@@ -298,8 +331,13 @@ class FourierModes:
         is > 0 (M_n is positive definite: Sylvester's inertia): one banded Cholesky, no
         eigen-solve. Where it is not, the omega^2 below zero may lie far below the one
         ``lowest_eigenvalue`` finds."""
-        return self._band_layout(n).positive_definite(
-            self._reduced_stiffness(u0, n, pressure, extra))
+        if n == 1:              # the axis condition a = -b is a change of variables
+            return self._band_layout(n).positive_definite(
+                self._reduced_stiffness(u0, n, pressure, extra))
+        Kn = self.stiffness(u0, n, pressure)
+        # n >= 2 holds dofs only: the band layout skips them, no free-dof slicing
+        return self._band_layout(n, full=True).positive_definite(
+            Kn if extra is None else Kn + extra)
 
     def _reduced_stiffness(self, u0, n, pressure, extra):
         """K_n (plus ``extra``) on the free dofs, symmetrized; those of the last state are kept
@@ -318,15 +356,21 @@ class FourierModes:
             kept[(n, pressure)] = (extra, Kr)
         return Kr
 
-    def _band_layout(self, n):
-        """Mode n's free dofs numbered through the thickness first (by R, then Z)."""
-        if n not in self._layouts:
+    def _band_layout(self, n, full=False):
+        """Mode n's free dofs numbered through the thickness first (by R, then Z): of the
+        reduced K_n, or (``full``, n >= 2) of the whole K_n with its held dofs left out (the
+        same band, the same order)."""
+        if (n, full) not in self._layouts:
             self._transform(n)
             kept = self._kept[n]
-            R, Z = self._nodes[:, kept]
-            nfree = len(kept)
-            self._layouts[n] = BandLayout(nfree, np.arange(nfree), np.lexsort((Z, R)))
-        return self._layouts[n]
+            R, Z = self._nodes
+            if full:
+                layout = BandLayout(self.basis.N, kept, np.lexsort((Z, R)))
+            else:
+                layout = BandLayout(len(kept), np.arange(len(kept)),
+                                    np.lexsort((Z[kept], R[kept])))
+            self._layouts[(n, full)] = layout
+        return self._layouts[(n, full)]
 
     def lowest_frequency(self, u0, n, pressure=0.0):
         """Signed lowest frequency (Hz): negative for an unstable mode (its growth rate)."""

@@ -232,9 +232,11 @@ def test_a_mode_confined_to_the_concave_face_is_found_by_the_sign_check():
     from dotfe.fabrication import fabricate
     fab = fabricate(DotDesign(thickness=0.2e-3), Material(), MeshSpec(4))   # aspect 1, not 2
     snap = critical_load(fab, fab.u_on, "pressure")
-    ps = path_stability(fab, snap, "pressure", modes=(1, 2, 3))
-    assert ps.mode == 1                                 # the snap's own onset is n = 1
-    assert ps.surface_mode == 2
+    # the snap's own onset is n = 1, at 67.7 kPa on this mesh, and the check follows no mode
+    # past the first onset: n = 1 is left out to see the face mode past it
+    assert path_stability(fab, snap, "pressure", modes=(1,)).mode == 1
+    ps = path_stability(fab, snap, "pressure", modes=(2, 3))
+    assert ps.mode is None and ps.surface_mode == 2
     lo, hi = ps.surface_load       # narrowed on states between two path points, to FACE_TOL
     assert 0 < hi - lo <= 1.01 * FACE_TOL * hi
     assert 68.0e3 <= lo < hi <= 72.0e3     # inside the bracket of path points this mesh gave
@@ -276,7 +278,7 @@ def test_a_thick_dot_at_rest_has_the_face_mode_the_frequencies_do_not_show():
 
 @pytest.mark.parametrize("load", ["pressure", "field"])
 def test_the_onset_is_at_the_first_path_point_whose_eigenvalue_is_negative(default_dot, load):
-    """The check bisects the path for the first point where K_1 is indefinite (one Cholesky a
+    """The check scans the path for the first point where K_1 is indefinite (one Cholesky a
     point). Scanning every path point from the start by the eigenvalue nearest zero instead
     (an eigen-solve a point) finds the same first unstable point, and the located onset lies
     between it and the point before."""
@@ -290,3 +292,27 @@ def test_the_onset_is_at_the_first_path_point_whose_eigenvalue_is_negative(defau
     k = next(k for k, p in enumerate(snap.path)
              if fm.lowest_eigenvalue(p.u, 1, suction * p.lam) < 0)
     assert snap.path[k - 1].lam < abs(ps.load) < snap.path[k].lam
+
+
+@pytest.mark.slow
+def test_a_mode_unstable_only_before_the_fold_is_found():
+    """t = 0.1 mm, lambda = 0.15, writing path: n = 3 goes unstable at about 444 mT and is stable
+    again at the 506 mT fold (a window), so a check of the fold alone misses it. The check
+    finds it: K_3 is positive definite at the fold, the onset lies between the path points where
+    K_3 turns indefinite, and it is the 3-D dot's snap (radial-equivalent remanence, 1 degree,
+    48 x 10 x 3: 445.0 mT, README) within 2 % (the 3-D snap at 1 degree lay 2.2-2.4 % below the
+    Fourier onset at t = 0.2 mm, on equal meshes)."""
+    from dotfe.asymmetric import path_stability
+    from dotfe.fabrication import fabricate
+    from dotfe.loading import critical_load
+    fab = fabricate(DotDesign(thickness=0.1e-3, prestretch=0.15), Material(), MeshSpec())
+    snap = critical_load(fab, fab.u_on, "field")
+    ps = path_stability(fab, snap, "field", modes=tuple(range(1, 9)))
+    assert ps.mode == 3
+    fm, ndofs = FourierModes(fab.model), fab.model.ndofs
+    fold = int(np.argmax(snap.loads))
+    assert fm.stiffness_positive_definite(snap.path[fold].u[:ndofs], 3)
+    k = next(k for k, p in enumerate(snap.path)
+             if not fm.stiffness_positive_definite(p.u[:ndofs], 3))
+    assert snap.path[k - 1].lam < ps.load < snap.path[k].lam < snap.critical_load
+    assert ps.load == pytest.approx(445.0e-3, rel=0.02)

@@ -7,6 +7,7 @@ from cell.line import Line
 from cell.pneumatics import ChamberConfig
 from coils.model import Drive
 from dotfe.design import DotDesign
+from dotfe.surface import SurfaceRangeError
 
 DESIGN = DotDesign(thickness=0.25e-3, prestretch=0.16)
 DRIVE = Drive(voltage=24.0, resistance=5.4, inductance=35.6e-6, diode_drop=0.8)
@@ -28,11 +29,16 @@ def test_scatter_is_reproducible_with_a_seed(small_surface):
 def test_without_scatter_every_dot_is_the_surface_design(small_surface):
     line = DotArray.scattered(small_surface, DESIGN, 3, ScatterConfig(0.0, 0.0), DynamicsConfig())
     dot = small_surface.dot(0.25, 0.16)
-    for p in (-0.4, -0.2, 0.0, 0.3):   # inside the levels every corner's onsets know
+    # inside the levels every corner's onsets know: at (0.3, 0.175) the state that +0.45 P_cr
+    # holds is itself unstable (n = 3) on this mesh, so ON->OFF is not known above dP = 0, nor
+    # its mirror OFF->ON below, and the surface says so rather than interpolate
+    for p, direction in [(-0.4, "on_to_off"), (-0.2, "on_to_off"), (0.0, "on_to_off"),
+                         (0.0, "off_to_on"), (0.3, "off_to_on"), (0.4, "off_to_on")]:
         dp = p * dot.critical_pressure
-        assert line.critical_field(dp) == pytest.approx([dot.critical_field(dp)] * 3, rel=1e-12)
-        assert line.critical_field(dp, "off_to_on") == pytest.approx(
-            [dot.critical_field(dp, "off_to_on")] * 3, rel=1e-12)
+        assert line.critical_field(dp, direction) == pytest.approx(
+            [dot.critical_field(dp, direction)] * 3, rel=1e-12)
+    with pytest.raises(SurfaceRangeError, match="did not compute it"):
+        dot.critical_field(0.3 * dot.critical_pressure, "on_to_off")
     assert line.blocking_force(0.0) == pytest.approx([dot.blocking_force(0.0)] * 3, rel=1e-12)
 
 

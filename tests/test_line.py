@@ -137,7 +137,8 @@ def test_snaps_in_a_closed_chamber_follow_the_polytrope(dots, n):
 @pytest.fixture(scope="module")
 def two_levels(small_surface):
     """Dots 0-2 of lambda 0.15, dots 3-5 of lambda 0.16 (t = 0.25 mm): two effective P_cr
-    about 8 kPa apart on the test surface."""
+    about 23 kPa apart on the test surface (34 and 57 kPa; its corner (0.3, 0.15) wrinkles,
+    which pulls the first down)."""
     return DotArray.from_surface(small_surface, [0.25e-3] * 6, [0.15] * 3 + [0.16] * 3,
                                  1.45e-3, DynamicsConfig())
 
@@ -149,8 +150,8 @@ def test_the_feedback_changes_which_dots_snap_and_is_iterated(two_levels):
     their P_cr enlarge the chamber by 3 V_s (4 %), the fill lags, the chamber closes below dots
     3-5's P_cr and they stay OFF. The second run finds that, the third confirms it (3 runs).
     The largest pressure change is Boyle's step p (1 - V / (V + 3 V_s)) at p = P_cr(0-2),
-    within 1 % (the valve's inflow during the 82 us ramp and the 0.1 ms grid the snap is found
-    on).
+    within 1.5 % (the valve's inflow during the 82 us ramp, larger the further the chamber is
+    below the supply, and the 0.1 ms grid the snap is found on: 1.0 % at 34 kPa, measured).
     """
     dots = two_levels
     p_low, p_high = dots.critical_pressure_effective[[0, 3]]
@@ -171,7 +172,7 @@ def test_the_feedback_changes_which_dots_snap_and_is_iterated(two_levels):
     assert run.pressure[-1] < p_high - 2e3
     p_snap = chamber.atmosphere_pressure + p_low
     swept = 3 * dots.swept_volume[0]
-    assert run.feedback_pressure_change == pytest.approx(p_snap * swept / (v + swept), rel=0.01)
+    assert run.feedback_pressure_change == pytest.approx(p_snap * swept / (v + swept), rel=0.015)
 
 
 # ---------------------------------------------------------------- a chamber per cell

@@ -40,9 +40,10 @@ def test_small_oscillation_is_the_fe_natural_frequency(model):
 
 
 def test_slow_ramp_snaps_at_the_static_critical_field(model):
-    # quasi-static loading (ramp over 200 natural periods, damped) snaps where the FE path
-    # folds: at beta = 1, i.e. B = B_c, within 2 %
-    periods = 200 * 2 * np.pi / model.omega[0]
+    # quasi-static loading (ramp over 400 natural periods, damped) snaps where the FE path
+    # folds: at beta = 1, i.e. B = B_c, within 2 % (the inertial lag falls with the ramp rate:
+    # 2.1, 1.2 and 0.6 % over 200, 400 and 800 periods on the test surface)
+    periods = 400 * 2 * np.pi / model.omega[0]
     t, x, _ = _run(model, lambda t: 1.2 * t / periods, periods, zeta=0.2)
     beta_at_snap = 1.2 * t[np.argmax(x > 1.0)] / periods
     assert beta_at_snap == pytest.approx(1.0, abs=0.02)

@@ -17,8 +17,13 @@ def test_grid_point_returns_the_record(small):
     assert dot.critical_pressure == pytest.approx(rec["critical_pressure_kPa"] * 1e3, rel=1e-12)
     s, pcr = small.fractions, dot.critical_pressure
     for k, frac in enumerate(s):
-        want = rec["critical_field_on_to_off_mT"][k] * 1e-3
-        assert dot.critical_field(frac * pcr, "on_to_off") == pytest.approx(want, rel=1e-12)
+        fold = rec["critical_field_on_to_off_mT"][k] * 1e-3
+        onset = rec["critical_field_on_to_off_asymmetric_mT"][k]
+        assert dot.critical_field(frac * pcr, "on_to_off", threshold="axisymmetric") == \
+            pytest.approx(fold, rel=1e-12)
+        if onset is not None:         # the effective field: the onset where one comes first
+            assert dot.critical_field(frac * pcr, "on_to_off") == \
+                pytest.approx(min(fold, onset * 1e-3), rel=1e-12)
 
 
 def test_midpoint_is_the_mean_of_its_neighbours(small):
