@@ -35,6 +35,25 @@ def test_mode_zero_is_the_axisymmetric_tangent(default_dot):
     assert np.abs(a - b).max() <= 1e-12 * np.abs(b).max()
 
 
+def test_k_n_in_powers_of_n_is_the_direct_assembly(default_dot):
+    """K_n = P + n Q + n^2 S (B_n linear in n) equals K_n assembled from B_n itself (round-off,
+    under a pressure too), and its sign on the full dofs (held ones skipped) is the reduced
+    K_n's, along the writing path where the modes' margins differ."""
+    from dotfe.loading import critical_load
+    fm, ndofs = FourierModes(default_dot.model), default_dot.model.ndofs
+    snap = critical_load(default_dot, default_dot.u_on, "field")
+    signs = set()
+    for point in snap.path[::4]:
+        u = point.u[:ndofs]
+        for n in range(1, 9):
+            direct = fm.stiffness_by_mode(u, n, 5e3)
+            assert abs(fm.stiffness(u, n, 5e3) - direct).max() <= 1e-13 * abs(direct).max()
+            reduced = fm._band_layout(n).positive_definite(fm._reduced_stiffness(u, n, 0.0, None))
+            assert fm.stiffness_positive_definite(u, n) == reduced
+            signs.add(reduced)
+    assert signs == {True, False}          # both signs met: the comparison can fail
+
+
 def test_mode_zero_frequency_is_the_natural_frequency(default_dot):
     fm = FourierModes(default_dot.model)
     assert fm.lowest_frequency(default_dot.u_on, 0) == pytest.approx(
