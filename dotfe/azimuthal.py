@@ -128,6 +128,7 @@ class FourierModes:
         self._facet_values = None
         self._last_state = (None, None)
         self._last_powers = (None, None)
+        self._per_n = None                  # B' = B_1 - B_0, the part of B_n proportional to n
         self._last_reduced = (None, {})     # the last state's K_n, by (n, pressure)
 
     def _state(self, u0):
@@ -184,7 +185,9 @@ class FourierModes:
         key = u0.tobytes()
         if self._last_powers[0] != key:
             B0, B1 = self._mode_gradients(0), self._mode_gradients(1)
-            dB = tuple(np.ascontiguousarray(b1 - b0) for b0, b1 in zip(B0, B1))
+            if self._per_n is None:                     # B', the same for every state
+                self._per_n = tuple(np.ascontiguousarray(b1 - b0) for b0, b1 in zip(B0, B1))
+            dB = self._per_n
             P = self._element_matrices(u0, *B0, 1)        # B_0 with n >= 1's weight and groups
             S = self._element_matrices(u0, *dB, 1)
             Q = self._element_matrices(u0, *B1, 1) - P - S
