@@ -149,17 +149,17 @@ class FourierModes:
         if n == 0:
             return self.stiffness_by_mode(u0, 0, pressure)
         P, Q, S = self._in_powers_of_n(u0)
-        Kn = self._pattern.matrix(P + n * Q + (n * n) * S)
-        if pressure:
-            Kn = Kn - pressure * self._volume_hessian(u0, n)
-        return Kn
+        return self._minus_pressure(self._pattern.matrix(P + n * Q + (n * n) * S), u0, n,
+                                    pressure)
 
     def stiffness_by_mode(self, u0, n, pressure=0.0):
         """K_n assembled from mode n's own B_n (the definition ``stiffness`` expands in n)."""
-        Kn = self._pattern.matrix(self._element_matrices(u0, *self._mode_gradients(n), n))
-        if pressure:
-            Kn = Kn - pressure * self._volume_hessian(u0, n)
-        return Kn
+        ke = self._element_matrices(u0, *self._mode_gradients(n), n)
+        return self._minus_pressure(self._pattern.matrix(ke), u0, n, pressure)
+
+    def _minus_pressure(self, Kn, u0, n, pressure):
+        """K_n - dP H_n (the chamber pressure's second variation), where dP is not zero."""
+        return Kn - pressure * self._volume_hessian(u0, n) if pressure else Kn
 
     def _mode_gradients(self, n):
         if n not in self._gradients:
