@@ -114,29 +114,54 @@ class CsrPattern:
 
     def matrix(self, k_local):
         """CSR matrix of element matrices k_local (nelems, Nbfun, Nbfun)."""
-        data = np.bincount(self.position, k_local.ravel(), minlength=self.nnz)
+        return self.from_data(self.data(k_local))
+
+    def data(self, k_local):
+        """The CSR data (nnz,) of element matrices k_local: sums of matrices are sums of these."""
+        return np.bincount(self.position, k_local.ravel(), minlength=self.nnz)
+
+    def from_data(self, data):
+        """CSR matrix of this pattern with the given data (nnz,)."""
         return sp.csr_matrix((data, self.indices.copy(), self.indptr.copy()), shape=self.shape)
+
+    def embedding(self, other):
+        """Where each stored entry of ``other`` (a pattern of the same shape whose entries are
+        all stored here, e.g. a boundary's) sits in this pattern's data: ``other``'s data d
+        is ``e = zeros(nnz); e[embedding] = d`` here."""
+        n = self.shape[1]
+        def keys(pattern):
+            rows = np.repeat(np.arange(pattern.shape[0]), np.diff(pattern.indptr))
+            return rows.astype(np.int64) * n + pattern.indices
+        mine, theirs = keys(self), keys(other)
+        where = np.searchsorted(mine, theirs)
+        if np.any(where >= len(mine)) or np.any(mine[np.minimum(where, len(mine) - 1)] != theirs):
+            raise ValueError("the other pattern has entries this one does not store")
+        return where
 
 
 @numba.njit(cache=True)
 def quadratic_element_matrices(Bt, At, w, k):
     """Add k[e] += sum_q w[e, q] B[e, q]^T A[e, q] B[e, q] for Bt (e, q, c, i), At (e, q, c, d):
-    the element matrices of a second variation int (B v)^T A (B u) dV."""
+    the element matrices of a second variation int (B v)^T A (B u) dV. A vector element's
+    function moves one component, so most of B is zero (the Fourier modes' B_c: 3 of 5 rows at
+    most, B_n's part proportional to n: 1); the loops skip its zeros, summing the rest in the
+    same order (the same matrices to the last bit) at a third of the cost."""
     ne, nq, nc, nb = Bt.shape
     AB = np.empty((nc, nb))
     for e in range(ne):
         for q in range(nq):
             B, A, wq = Bt[e, q], At[e, q], w[e, q]
-            for c in range(nc):
+            AB[:, :] = 0.0
+            for d in range(nc):
                 for j in range(nb):
-                    AB[c, j] = 0.0
-                for d in range(nc):
-                    a = A[c, d] * wq
-                    for j in range(nb):
-                        AB[c, j] += a * B[d, j]
-            for i in range(nb):
-                for c in range(nc):
+                    bdj = B[d, j]
+                    if bdj != 0.0:
+                        for c in range(nc):
+                            AB[c, j] += (A[c, d] * wq) * bdj
+            for c in range(nc):
+                for i in range(nb):
                     b = B[c, i]
-                    for j in range(nb):
-                        k[e, i, j] += b * AB[c, j]
+                    if b != 0.0:
+                        for j in range(nb):
+                            k[e, i, j] += b * AB[c, j]
     return k

@@ -128,6 +128,8 @@ class FourierModes:
         self._facet_values = None
         self._last_state = (None, None)
         self._last_powers = (None, None)
+        self._last_volume = (None, None)
+        self._facet_in_pattern = None       # where the bottom face's entries sit in K_n's
         self._per_n = None                  # B' = B_1 - B_0, the part of B_n proportional to n
         self._last_reduced = (None, {})     # the last state's K_n, by (n, pressure)
 
@@ -149,8 +151,11 @@ class FourierModes:
         if n == 0:
             return self.stiffness_by_mode(u0, 0, pressure)
         P, Q, S = self._in_powers_of_n(u0)
-        return self._minus_pressure(self._pattern.matrix(P + n * Q + (n * n) * S), u0, n,
-                                    pressure)
+        data = P + n * Q + (n * n) * S                   # all on the pattern's data: no csr sums
+        if pressure:
+            H0, H1 = self._volume_hessian_in_powers_of_n(u0, embedded=True)
+            data -= pressure * (H0 + n * H1)
+        return self._pattern.from_data(data)
 
     def stiffness_by_mode(self, u0, n, pressure=0.0):
         """K_n assembled from mode n's own B_n (the definition ``stiffness`` expands in n)."""
@@ -180,8 +185,8 @@ class FourierModes:
         return ke
 
     def _in_powers_of_n(self, u0):
-        """(P, Q, S) with K_n's element matrices P + n Q + n^2 S (n >= 1), those of the last
-        state kept: with B' = B_1 - B_0, P is B_0's, S is B''s, and Q = K_1 - P - S."""
+        """(P, Q, S) with K_n = P + n Q + n^2 S (n >= 1), as the pattern's data, those of the
+        last state kept: with B' = B_1 - B_0, P is B_0's, S is B''s, and Q = K_1 - P - S."""
         key = u0.tobytes()
         if self._last_powers[0] != key:
             B0, B1 = self._mode_gradients(0), self._mode_gradients(1)
@@ -191,7 +196,7 @@ class FourierModes:
             P = self._element_matrices(u0, *B0, 1)        # B_0 with n >= 1's weight and groups
             S = self._element_matrices(u0, *dB, 1)
             Q = self._element_matrices(u0, *B1, 1) - P - S
-            self._last_powers = (key, (P, Q, S))
+            self._last_powers = (key, tuple(self._pattern.data(ke) for ke in (P, Q, S)))
         return self._last_powers[1]
 
     def from_axisymmetric(self, component):
@@ -223,9 +228,31 @@ class FourierModes:
         return _volume_second_variation.assemble(self.bottom, n_mode=n, r=r, z=z, dr=dr)
 
     def _volume_hessian(self, u0, n):
-        """H_n as ``volume_hessian_by_form``, by the compiled element loop: the form's value is
-        v_i^T M v_j with v = (a, b, c, a', b') of a basis function and M symmetric (5 x 5), read
-        off term by term; the form called per pair of basis functions took 13 ms a matrix."""
+        """H_n as ``volume_hessian_by_form``, from its parts in powers of n (csr)."""
+        H0, H1 = self._volume_hessian_in_powers_of_n(u0)
+        return self._facet_pattern.from_data((2.0 if n == 0 else 1.0) * (H0 + n * H1))
+
+    def _volume_hessian_in_powers_of_n(self, u0, embedded=False):
+        """(H^0, H^1) with H_n = c_n (H^0 + n H^1), c_0 = 2 and c_n = 1 for n >= 1, as data of
+        the bottom face's pattern or (``embedded``) of K_n's; those of the last state kept.
+        By the compiled element loop: the form's value is v_i^T M v_j with v = (a, b, c, a',
+        b') of a basis function and M = M^0 + n M^1 symmetric (5 x 5), read off term by term;
+        the form called per pair of basis functions took 13 ms a matrix."""
+        key = u0.tobytes()
+        if self._last_volume[0] != key:
+            parts = [self._facet_pattern.data(he) for he in self._volume_element_matrices(u0)]
+            if self._facet_in_pattern is None:
+                self._facet_in_pattern = self._pattern.embedding(self._facet_pattern)
+            inside = []
+            for h in parts:
+                e = np.zeros(self._pattern.nnz)
+                e[self._facet_in_pattern] = h
+                inside.append(e)
+            self._last_volume = (key, (tuple(parts), tuple(inside)))
+        return self._last_volume[1][1 if embedded else 0]
+
+    def _volume_element_matrices(self, u0):
+        """The bottom face's element matrices of H^0 and H^1 (``_volume_hessian_in_powers_of_n``)."""
         r, z, dr = self._bottom_state(u0)
         if self._facet_values is None:
             fb = self.bottom
@@ -234,20 +261,23 @@ class FourierModes:
             V = np.array([[np.asarray(phi)[0], np.asarray(phi)[1], np.asarray(phi)[2],
                            along(phi.grad[0]), along(phi.grad[1])] for (phi,) in fb.basis])
             self._facet_values = np.ascontiguousarray(V.transpose(2, 3, 1, 0))  # (f, q, p, i)
-        zero = np.zeros_like(r)
-        nz, ndr = n * z, n * dr
-        #       a     b     c     a'    b'
-        M = [[zero, zero, dr, z, nz],          # a
-             [zero, zero, ndr, nz, z],         # b
-             [dr, ndr, zero, r, zero],         # c
-             [z, nz, r, zero, zero],           # a'
-             [nz, z, zero, zero, zero]]        # b'
-        M = np.ascontiguousarray(np.array(M).transpose(2, 3, 0, 1))
-        weight = (2.0 if n == 0 else 1.0) * np.pi * self.bottom.dx
+        o = np.zeros_like(r)
+        #      a   b   c   a'  b'
+        M0 = [[o, o, dr, z, o],        # a
+              [o, o, o, o, z],         # b
+              [dr, o, o, r, o],        # c
+              [z, o, r, o, o],         # a'
+              [o, z, o, o, o]]         # b'
+        M1 = [[o, o, o, o, z],         # a      (times n)
+              [o, o, dr, z, o],        # b
+              [o, dr, o, o, o],        # c
+              [o, z, o, o, o],         # a'
+              [z, o, o, o, o]]         # b'
+        weight = np.pi * self.bottom.dx
         nb = self._facet_values.shape[3]
-        he = quadratic_element_matrices(self._facet_values, M, weight,
-                                        np.zeros((len(weight), nb, nb)))
-        return self._facet_pattern.matrix(he)
+        return [quadratic_element_matrices(
+                    self._facet_values, np.ascontiguousarray(np.array(M).transpose(2, 3, 0, 1)),
+                    weight, np.zeros((len(weight), nb, nb))) for M in (M0, M1)]
 
     def held_dofs(self, n):
         """Edge face clamped (a = b = c = 0); on the axis the regularity of mode n: n = 0 a = 0

@@ -37,6 +37,7 @@ class BandLayout:
         self.position[banded] = np.arange(len(banded))
         self.position[self.border] = len(banded) + np.arange(len(self.border))
         self.n_band = len(banded)
+        self.half_width = 0         # of the last matrix factorized (a mesh's does not change)
         # free[k] sits at combined place to_combined[k] (band places first, then the border)
         self.to_combined = self.position[free]
 
@@ -51,24 +52,12 @@ class BandLayout:
 
 
 @numba.njit(cache=True)
-def _half_width(indptr, indices, position, nb):
-    """Largest |i - j| of a stored entry (i, j) of the band (positions below nb)."""
-    w = 0
-    for row in range(len(indptr) - 1):
-        i = position[row]
-        if i < 0 or i >= nb:
-            continue
-        for k in range(indptr[row], indptr[row + 1]):
-            j = position[indices[k]]
-            if 0 <= j < nb:
-                w = max(w, abs(i - j))
-    return w
-
-
-@numba.njit(cache=True)
 def _scatter(indptr, indices, data, position, nb, w, lu_storage, ab, K_be, K_ee):
     """Add a csr matrix's free-dof entries into LAPACK band storage ab (the upper triangle as
-    ``pbtrf`` reads it, or the whole band with room for ``gbtrf``'s fill) and the border blocks."""
+    ``pbtrf`` reads it, or the whole band with room for ``gbtrf``'s fill) and the border blocks.
+    Returns the largest |i - j| of a band entry: where it is not w, entries outside the band were
+    left out (or the band is wider than the matrix's) and the caller scatters again."""
+    widest = 0
     for row in range(len(indptr) - 1):
         i = position[row]
         if i < 0:
@@ -78,6 +67,9 @@ def _scatter(indptr, indices, data, position, nb, w, lu_storage, ab, K_be, K_ee)
             if j < 0:
                 continue
             if i < nb and j < nb:
+                widest = max(widest, abs(i - j))
+                if abs(i - j) > w:
+                    continue
                 if lu_storage:
                     ab[2 * w + i - j, j] += data[k]
                 elif i <= j:
@@ -86,6 +78,7 @@ def _scatter(indptr, indices, data, position, nb, w, lu_storage, ab, K_be, K_ee)
                 K_be[i, j - nb] += data[k]
             elif j >= nb:
                 K_ee[i - nb, j - nb] += data[k]
+    return widest
 
 
 class Factorized:
@@ -99,10 +92,16 @@ class Factorized:
         nb, ne = layout.n_band, len(layout.border)
         self.nb, self.ne = nb, ne
         csr = (K.indptr, K.indices, K.data, layout.position, nb)
-        self.w = w = _half_width(K.indptr, K.indices, layout.position, nb)
-        K_be, K_ee = np.zeros((nb, ne)), np.zeros((ne, ne))
-        ab = np.zeros((w + 1, nb), order="F")            # LAPACK's layout: no copy
-        _scatter(*csr, w, False, ab, K_be, K_ee)
+        # the band's half-width: the last matrix's, checked (and if need be redone) by the scatter
+        w = layout.half_width
+        while True:
+            K_be, K_ee = np.zeros((nb, ne)), np.zeros((ne, ne))
+            ab = np.zeros((w + 1, nb), order="F")        # LAPACK's layout: no copy
+            widest = _scatter(*csr, w, False, ab, K_be, K_ee)
+            if widest == w:
+                break
+            w = layout.half_width = widest
+        self.w = w
         factor, info = lapack.dpbtrf(ab, overwrite_ab=1)
         self.positive_definite = info == 0
         if self.positive_definite:

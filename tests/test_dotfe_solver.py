@@ -64,6 +64,31 @@ def test_positive_definite_is_the_sign_of_the_lowest_eigenvalue(pressed):
     assert np.abs(B @ x - b).max() <= 1e-15 * np.linalg.cond(B) * np.abs(b).max()
 
 
+def test_the_band_follows_each_matrix_whatever_the_last_one_was():
+    """The layout remembers the last matrix's half-width; a wider matrix (an entry outside that
+    band) or a narrower one is factorized on its own band: its solve is a dense solve's, to
+    round-off, in either order."""
+    from dotfe.linear import BandLayout
+    rng = np.random.default_rng(3)
+    n = 40
+    layout = BandLayout(n, np.arange(n))
+
+    def banded(w):
+        A = np.zeros((n, n))
+        for k in range(w + 1):
+            v = rng.uniform(0.1, 0.2, n - k)
+            A += np.diag(v, k) + (np.diag(v, -k) if k else 0)
+        return A + 4 * w * np.eye(n)
+
+    import scipy.sparse as sp
+    b = rng.standard_normal(n)
+    for w in (3, 9, 2):
+        A = banded(w)
+        factors = layout.factorize(sp.csr_matrix(A))
+        assert factors.w == w and layout.half_width == w
+        assert np.abs(factors.solve(b) - np.linalg.solve(A, b)).max() <= 1e-12
+
+
 def test_the_indenters_height_is_eliminated_exactly(default_dot):
     """The indenter's height, outside the band, by its Schur complement: the bordered solve
     equals the dense one and the definiteness is the whole matrix's."""
