@@ -305,6 +305,14 @@ class FourierModes:
             return Kn.tocsr()[keep][:, keep].tocsc()
         return (T.T @ Kn @ T).tocsc()
 
+    def kept_dofs(self, n):
+        """The dofs of the mode basis that ``reduce`` keeps for mode n >= 2 (all but the held
+        ones, in order); n = 1 also moves b onto a at the axis (``reduce``)."""
+        if n == 1:
+            raise ValueError("mode 1's reduced dofs are not a subset: use reduce's transform")
+        self._transform(n)
+        return self._kept[n]
+
     def _transform(self, n):
         """The free-dof map T of mode n (u = T u_free), built once per n."""
         if n in self._transforms:

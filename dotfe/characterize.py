@@ -15,11 +15,13 @@ import numpy as np
 from dotfe.asymmetric import (face_modes_at_rest, onset, on_state_frequencies,
                                path_stability, wrinkled)
 from dotfe.azimuthal import FourierModes
+from dotfe.continuation import newton
 from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
 from dotfe.fabrication import fabricate
 from dotfe.forked import run_tasks
 from dotfe.loading import critical_load, pressurize
+from dotfe.quadrant import largest_axial, quadrant_response
 from dotfe.reading import blocking_force
 from dotfe.retry import (CAREFUL_FABRICATION, CAREFUL_INDENTATION, CAREFUL_TRACE, StepFailed,
                          run_step)
@@ -84,6 +86,10 @@ class Characterization:
     # and per path checked {"path", "pressure_kPa", "mode", "load": [last point without, first
     # point with it] (mT, kPa or mN; [0, 0]: at the path's first state)}
     surface_modes_on: list = None            # None: not checked
+    # the quadrant remanence's n = 4 harmonic, which the radial equivalent leaves out: the
+    # largest axial departure of the quadrant dot from the axisymmetric state at
+    # QUADRANT_FRACTION of the effective B_c ON -> OFF (dP = 0), first order (``quadrant``), / t
+    quadrant_departure_over_thickness: float = None
     surface_onsets: list = field(default_factory=list)
     folds: list = field(default_factory=list)
     failures: list = field(default_factory=list)
@@ -260,6 +266,30 @@ def _field(fab, fm, modes, res, run):
         res.field_path_pole_mm = _mm(snap.pole)
         res.folds += [dict(step="field", load=f.load, kind=f.kind) for f in snap.folds]
         _check(run, fab, fm, modes, res, "writing", snap, 0.0)
+        if modes:
+            res.quadrant_departure_over_thickness = run(
+                "quadrant remanence's n = 4 departure", _quadrant_departure, fab, fm, snap, res)
+
+
+QUADRANT_FRACTION = 0.99    # of the effective B_c: just below it (at a fold Newton is singular)
+
+
+def _quadrant_departure(fab, fm, snap, res):
+    """``quadrant_departure_over_thickness``: at QUADRANT_FRACTION of the lower of the writing
+    path's fold and its first asymmetric onset, the state solved from the path point below it
+    (None where that threshold is 0: a plate unstable from rest)."""
+    thresholds = [v for v in (res.critical_field_mT, res.critical_field_asymmetric_mT)
+                  if v is not None]
+    field = QUADRANT_FRACTION * min(thresholds) * 1e-3
+    if field <= 0:
+        return None
+    fold = int(np.argmax([abs(p.lam) for p in snap.path]))
+    below = [p for p in snap.path[: fold + 1] if abs(p.lam) <= field][-1]
+    u = below.u if snap.tracer is None else newton(snap.tracer.p, below.u, field)[0]
+    against = -np.sign(fab.pole_deflection(fab.u_on))      # the writing field's sign
+    departure = quadrant_response(fm, u[: fab.model.ndofs], against * field,
+                                  fab.material.remanence)
+    return round(largest_axial(fm, departure) / fab.design.thickness, 4)
 
 
 def _reading(fab, fm, modes, res, run):

@@ -16,7 +16,8 @@ def dot_summary_json(r):
             "pole_stretch_min_writing", "azimuthal_modes", "azimuthal_frequency_on_Hz",
             "wrinkled", "asymmetric_mode_writing", "critical_field_asymmetric_mT",
             "asymmetric_mode_pressure", "critical_pressure_asymmetric_kPa",
-            "asymmetric_mode_reading", "blocking_force_asymmetric_mN")
+            "asymmetric_mode_reading", "blocking_force_asymmetric_mN",
+            "quadrant_departure_over_thickness")
     out = {k: getattr(r, k) for k in keys}
     out["meets"] = r.constraints()
     out["converged"] = r.converged
@@ -85,7 +86,18 @@ def _azimuthal_lines(r):
             drop = f", {100 * (1 - value / axi):.1f} % below the axisymmetric" if axi else ""
             lines.append(f"  {name}: ASYMMETRIC, mode n = {mode} goes unstable at {value:.1f} "
                          f"{unit}{drop} value (which is then an upper bound)")
-    return lines + _surface_lines(r)
+    return lines + _quadrant_lines(r) + _surface_lines(r)
+
+
+def _quadrant_lines(r):
+    """The quadrant remanence's n = 4 departure at the threshold (``dotfe.quadrant``)."""
+    x = r.quadrant_departure_over_thickness
+    if x is None:
+        return []
+    return [f"  quadrant remanence: n = 4 departure at 0.99 B_c {x:.3f} t (first order; the "
+            "axisymmetric model carries the radial equivalent, which leaves it out. In 3-D the "
+            "quadrants cost B_c 0.8-0.9 % at t = 0.2 mm, where it is under 0.1 t, and 36-37 % "
+            "at t = 0.1 mm, where it passes 0.3 t before 270 mT)"]
 
 
 _PATH_UNITS = {"writing": ("writing ON->OFF", "mT"), "suction": ("suction", "kPa"),

@@ -1,0 +1,91 @@
+"""The quadrant remanence's n = 4m harmonics (``dotfe.quadrant``) against their definitions.
+
+- The closed-form coefficients A_m, B_m against the Fourier projection of the pattern itself,
+  B^r = -(B_r / sqrt 2)(sign x, sign y), sampled around the circle (midpoint rule on 2^17
+  points: the pattern jumps at the quadrant boundaries, so the rule is good to ~1e-5).
+- The axisymmetric load f_4 against the 3-D model's discrete dead load (``solid3d.model``,
+  node weights g_a with energy -B_z sum g_a u_z) on the same test field c(R) cos(4 theta):
+  two discretizations of one integral, which agree to 4e-6 on 48 x 10 x 3 cells (the
+  tolerance 1e-4 leaves room for the axisymmetric P2 interpolant of c).
+- The first-order response against the 3-D dot is in ``dotfe/quadrant.py``'s docstring (a
+  3-D fabrication: minutes).
+"""
+import numpy as np
+import pytest
+
+from dotfe.azimuthal import FourierModes
+from dotfe.design import DotDesign, MeshSpec
+from dotfe.quadrant import harmonic_coefficients, harmonic_load, largest_axial, quadrant_response
+
+
+def _pattern_harmonics(m, points=2 ** 17):
+    th = (np.arange(points) + 0.5) / points * 2 * np.pi
+    bx, by = -np.sign(np.cos(th)) / np.sqrt(2), -np.sign(np.sin(th)) / np.sqrt(2)
+    b_r = bx * np.cos(th) + by * np.sin(th)
+    b_t = -bx * np.sin(th) + by * np.cos(th)
+    if m == 0:
+        return -np.mean(b_r), np.mean(b_t)
+    # B_R = -B_r [A_0 + (-1)^m A_m cos 4m theta], B_Theta = B_r (-1)^m B_m sin 4m theta
+    a = -2 * np.mean(b_r * np.cos(4 * m * th)) * (-1) ** m
+    b = 2 * np.mean(b_t * np.sin(4 * m * th)) * (-1) ** m
+    return a, b
+
+
+@pytest.mark.parametrize("m", [0, 1, 2, 3])
+def test_the_harmonics_are_the_patterns_fourier_coefficients(m):
+    a, b = harmonic_coefficients(m)
+    a_num, b_num = _pattern_harmonics(m)
+    assert a == pytest.approx(a_num, abs=1e-5) and b == pytest.approx(b_num, abs=1e-5)
+    if m == 1:
+        assert a == pytest.approx(4 * np.sqrt(2) / (15 * np.pi), rel=1e-14)
+        assert b == pytest.approx(16 * np.sqrt(2) / (15 * np.pi), rel=1e-14)
+
+
+def test_the_n4_load_is_the_3d_models_quadrant_load(default_dot):
+    """Work of the load on c = (R/a)^4 (1 - R/a) cos(4 theta): the axisymmetric f_4 . c against
+    the 3-D model's -sum g_a c(X_a) (its half model counted twice; the radial equivalent's
+    share, which must vanish, is checked too)."""
+    from dotfe.solid3d.mesh import Mesh3DSpec, build_mesh
+    from dotfe.solid3d.model import Solid3D
+    design, material = default_dot.design, default_dot.material
+    a, t = design.plate_radius, design.thickness
+    fm = FourierModes(default_dot.model)
+    R = fm.basis.doflocs[0]
+    c = np.zeros(fm.basis.N)
+    axial = np.concatenate([fm.basis.nodal_dofs[2], fm.basis.facet_dofs[2]])
+    c[axial] = (R[axial] / a) ** 4 * (1 - R[axial] / a)
+    axisymmetric = harmonic_load(fm, material.remanence) @ c
+    mesh = build_mesh(Mesh3DSpec(around=48, radial=10, through=3), a, t)
+    X = mesh.X
+    R3, th = np.hypot(X[:, 0], X[:, 1]), np.arctan2(X[:, 1], X[:, 0])
+    field = (R3 / a) ** 4 * (1 - R3 / a) * np.cos(4 * th)
+    work = {p: -2 * Solid3D(mesh, material, p).node_field_weight @ field
+            for p in ("quadrant", "radial")}
+    assert axisymmetric == pytest.approx(work["quadrant"], rel=1e-4)
+    assert abs(work["radial"]) < 1e-4 * abs(work["quadrant"])
+
+
+def test_only_harmonics_of_four_are_loaded(default_dot):
+    fm = FourierModes(default_dot.model)
+    with pytest.raises(ValueError, match="n = 4, 8, 12"):
+        harmonic_load(fm, 0.1689, n=3)
+
+
+def test_the_response_grows_as_the_plate_thins_and_flips_with_the_field(default_dot):
+    """The first-order response in one field and its opposite are opposite (a dead load on a
+    fixed state: exactly linear), and per unit thickness it is larger on the thinner plate
+    (the load scales as t, the n = 4 bending stiffness as t^3)."""
+    from dotfe.fabrication import fabricate
+    fm = FourierModes(default_dot.model)
+    br = default_dot.material.remanence
+    up = quadrant_response(fm, default_dot.u_on, 0.1, br)
+    down = quadrant_response(fm, default_dot.u_on, -0.1, br)
+    assert np.abs(up + down).max() <= 1e-12 * np.abs(up).max()
+    thin_design = DotDesign(thickness=0.5 * default_dot.design.thickness,
+                            prestretch=default_dot.design.prestretch,
+                            diameter=default_dot.design.diameter)
+    thin = fabricate(thin_design, default_dot.material, MeshSpec(4, 2.0))   # as default_dot
+    fm_thin = FourierModes(thin.model)
+    ratio = (largest_axial(fm_thin, quadrant_response(fm_thin, thin.u_on, 0.1, br))
+             / thin_design.thickness) / (largest_axial(fm, up) / default_dot.design.thickness)
+    assert ratio > 4
