@@ -7,8 +7,9 @@
   node weights g_a with energy -B_z sum g_a u_z) on the same test field c(R) cos(4 theta):
   two discretizations of one integral, which agree to 4e-6 on 48 x 10 x 3 cells (the
   tolerance 1e-4 leaves room for the axisymmetric P2 interpolant of c).
-- The first-order response against the 3-D dot is in ``dotfe/quadrant.py``'s docstring (a
-  3-D fabrication: minutes).
+- The first-order response against the 3-D dot's quadrant-minus-radial state on a coarse
+  mesh (slow: a 3-D fabrication, some 25 s); the production meshes' comparison is in
+  ``dotfe/quadrant.py``'s docstring.
 """
 import numpy as np
 import pytest
@@ -89,3 +90,59 @@ def test_the_response_grows_as_the_plate_thins_and_flips_with_the_field(default_
     ratio = (largest_axial(fm_thin, quadrant_response(fm_thin, thin.u_on, 0.1, br))
              / thin_design.thickness) / (largest_axial(fm, up) / default_dot.design.thickness)
     assert ratio > 4
+
+
+def _cos4_amplitude(X, uz, radii, width):
+    """The cos(4 theta) coefficient of uz on the mid-surface nodes X (n, 3) in rings of the
+    given width around each radius (the O-grid's nodes lie on no exact circle inside: a local
+    fit a0 + a1 dR + (b0 + b1 dR) cos 4theta + c cos 8theta per ring, b0 returned)."""
+    mid = np.isclose(X[:, 2], 0.0)
+    R, th = np.hypot(X[:, 0], X[:, 1]), np.arctan2(X[:, 1], X[:, 0])
+    out = []
+    for r0 in radii:
+        sel = mid & (np.abs(R - r0) < width / 2)
+        dr, c4 = R[sel] - r0, np.cos(4 * th[sel])
+        A = np.column_stack([np.ones_like(dr), dr, c4, c4 * dr, np.cos(8 * th[sel])])
+        out.append(np.linalg.lstsq(A, uz[sel], rcond=None)[0][2])
+    return np.array(out)
+
+
+@pytest.mark.slow
+def test_the_3d_quadrant_dot_departs_as_the_first_order_response():
+    """The default design on a coarse 3-D mesh (32 x 6 x 2, untilted field of 100 mT pointing
+    down on the bump): the quadrant state minus the radial-equivalent one, Fourier-analysed
+    around rings on the mid-surface, against the first-order n = 4 response of the
+    axisymmetric model with the same 2 elements through t. Measured: the 3-D 0.2-6.4 % above it
+    at R = 0.45-0.65 mm, where it is largest (on 48 x 10 x 3 against the production mesh: 4-9 % from 100 to 500
+    mT at this design, 4 % at 50 mT at t = 0.1 mm; dotfe/quadrant.py). A wrong harmonic (the
+    sin 4theta coefficient halved, as a slip once had it) gives about half of it."""
+    from dotfe.fabrication import fabricate
+    from dotfe.loading import _tangent
+    from dotfe.continuation import newton
+    from dotfe.solid3d.mesh import Mesh3DSpec
+    from dotfe.solid3d.protocol import fabricate3d
+    from dotfe.solid3d.solver import newton as newton3d
+    from dotfe.solid3d.writing import _field_path, field_direction
+    from dotfe.design import Material
+    design, material, field = DotDesign(), Material(), 0.1
+    dot = fabricate3d(design, material, Mesh3DSpec(around=32, radial=6, through=2), "quadrant")
+    uz = []
+    for pattern in ("quadrant", "radial"):
+        d = dot if pattern == "quadrant" else dot.with_remanence("radial")
+        path = _field_path(d, field_direction(0.0, -1.0))
+        uz.append(newton3d(path, d.u_on, field)[0][2::3])
+    radii = np.array([0.45, 0.5, 0.55, 0.6, 0.65]) * 1e-3
+    three_d = _cos4_amplitude(dot.mesh.X, uz[0] - uz[1], radii, 0.05e-3)
+
+    fab = fabricate(design, material, MeshSpec(2, 1.0))
+    problem = fab.clamped_problem(_tangent(fab.model, field_sign=-1.0))
+    u, _ = newton(problem, fab.u_on, field)
+    fm = FourierModes(fab.model)
+    c = quadrant_response(fm, u, -field, material.remanence)
+    axial = fm.basis.nodal_dofs[2]
+    R, Z = fm.basis.doflocs[:, axial]
+    mid = np.isclose(Z, np.median(np.unique(Z)))
+    order = np.argsort(R[mid])
+    first_order = np.interp(radii, R[mid][order], c[axial][mid][order])
+    assert np.all(np.sign(three_d) == np.sign(first_order))
+    assert np.abs(three_d / first_order - 1).max() < 0.1
