@@ -36,6 +36,11 @@ NOTES = [
     "natural_frequency_Hz: lowest vibration mode of the ON state at a density of 1000 kg/m^3; it "
     "scales as sqrt(1000 kg/m^3 / rho)",
     "swept_volume_mm3: the volume under the bottom face, ON minus OFF: the air a snap moves",
+    "quadrant_departure_over_thickness: the largest axial n = 4 departure of the paper's "
+    "four-quadrant remanence (which the axisymmetric model replaces by its radial equivalent) "
+    "from the axisymmetric state at 0.99 of the effective B_c ON -> OFF at dP = 0, to first "
+    "order, in units of t (null: not computed, or that B_c is 0); in 3-D the quadrants cost "
+    "B_c 0.8-0.9 % where it is 0.1 t (t = 0.2 mm) and 36-37 % where it is 1.5 t (t = 0.1 mm)",
     stability.NOTE,
     stability.ONSET_NOTE,
 ]
@@ -71,7 +76,8 @@ def design_record(point, material, mesh, fractions):
                   swept_volume_mm3=res.swept_volume_mm3,
                   natural_frequency_Hz=res.natural_frequency_Hz,
                   field_path_field_mT=res.field_path_field_mT,
-                  field_path_pole_mm=res.field_path_pole_mm)
+                  field_path_pole_mm=res.field_path_pole_mm,
+                  quadrant_departure_over_thickness=res.quadrant_departure_over_thickness)
     record.update(_pressure_arrays(res, fractions))
     record.update(stability.from_characterization(res))
     record.update(stability.onset_keys(res, fractions))

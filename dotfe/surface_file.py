@@ -46,6 +46,7 @@ UNITS = {
     "asymmetric_mode_pressure": "1 (azimuthal mode n; 0: none before the fold)",
     "asymmetric_mode_on_to_off": "1", "asymmetric_mode_off_to_on": "1",
     "asymmetric_mode_reading": "1",
+    "quadrant_departure_over_thickness": "1 (of the thickness t)",
 }
 
 
