@@ -15,7 +15,6 @@ import numpy as np
 from dotfe.asymmetric import (face_modes_at_rest, onset, on_state_frequencies,
                                path_stability, wrinkled)
 from dotfe.azimuthal import FourierModes
-from dotfe.continuation import newton
 from dotfe.design import DotDesign, Material, MeshSpec, braille_constraints
 from dotfe.dynamics import natural_frequency
 from dotfe.fabrication import fabricate
@@ -271,23 +270,32 @@ def _field(fab, fm, modes, res, run):
                 "quadrant remanence's n = 4 departure", _quadrant_departure, fab, fm, snap, res)
 
 
-QUADRANT_FRACTION = 0.99    # of the effective B_c: just below it (at a fold Newton is singular)
+QUADRANT_FRACTION = 0.99    # of the effective B_c: just below it, on the path before its fold
+QUADRANT_FIELD_TOL = 1e-6   # the state's field: within this (relative) of that target
 
 
 def _quadrant_departure(fab, fm, snap, res):
     """``quadrant_departure_over_thickness``: at QUADRANT_FRACTION of the lower of the writing
-    path's fold and its first asymmetric onset, the state solved from the path point below it
-    (None where that threshold is 0: a plate unstable from rest)."""
+    path's fold and its first asymmetric onset, on the state of the path at that field (located
+    between the two path points around it on states the path's tracer converges: Newton at a
+    fixed field from the point below failed near the fold at 8 of the shipped grid's designs);
+    None where that threshold is 0 (a plate unstable from rest)."""
     thresholds = [v for v in (res.critical_field_mT, res.critical_field_asymmetric_mT)
                   if v is not None]
     field = QUADRANT_FRACTION * min(thresholds) * 1e-3
     if field <= 0:
         return None
-    fold = int(np.argmax([abs(p.lam) for p in snap.path]))
-    below = [p for p in snap.path[: fold + 1] if abs(p.lam) <= field][-1]
-    u = below.u if snap.tracer is None else newton(snap.tracer.p, below.u, field)[0]
+    path = snap.path
+    lo = max(k for k in range(int(np.argmax([abs(p.lam) for p in path])) + 1)
+             if abs(path[k].lam) <= field)
+    point = path[lo]
+    if snap.tracer is not None and lo + 1 < len(path):
+        ends, _ = snap.tracer.bracket(
+            path[lo], path[lo + 1], lambda p: abs(p.lam) - field,
+            lambda f, ends, a, b: abs(f) <= QUADRANT_FIELD_TOL * field)
+        point = min((p for p, _ in ends), key=lambda p: abs(abs(p.lam) - field))
     against = -np.sign(fab.pole_deflection(fab.u_on))      # the writing field's sign
-    departure = quadrant_response(fm, u[: fab.model.ndofs], against * field,
+    departure = quadrant_response(fm, point.u[: fab.model.ndofs], against * abs(point.lam),
                                   fab.material.remanence)
     return round(largest_axial(fm, departure) / fab.design.thickness, 4)
 

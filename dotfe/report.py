@@ -96,8 +96,8 @@ def _quadrant_lines(r):
         return []
     return [f"  quadrant remanence: n = 4 departure at 0.99 B_c {x:.3f} t (first order; the "
             "axisymmetric model carries the radial equivalent, which leaves it out. In 3-D the "
-            "quadrants cost B_c 0.8-0.9 % at t = 0.2 mm, where it is under 0.1 t, and 36-37 % "
-            "at t = 0.1 mm, where it passes 0.3 t before 270 mT)"]
+            "quadrants cost B_c 0.8-0.9 % where it is 0.10 t (t = 0.2 mm), 1.7 % at 0.15 t "
+            "(t = 0.175 mm) and 36-37 % at 1.5 t (t = 0.1 mm))"]
 
 
 _PATH_UNITS = {"writing": ("writing ON->OFF", "mT"), "suction": ("suction", "kPa"),

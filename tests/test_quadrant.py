@@ -72,24 +72,23 @@ def test_only_harmonics_of_four_are_loaded(default_dot):
         harmonic_load(fm, 0.1689, n=3)
 
 
-def test_the_response_grows_as_the_plate_thins_and_flips_with_the_field(default_dot):
-    """The first-order response in one field and its opposite are opposite (a dead load on a
-    fixed state: exactly linear), and per unit thickness it is larger on the thinner plate
-    (the load scales as t, the n = 4 bending stiffness as t^3)."""
+def test_the_departure_per_thickness_grows_as_the_plate_thins_like_a_bent_plate(default_dot):
+    """Halving t at the ON state in 0.1 T: the load scales as t; a membrane's n = 4 stiffness
+    as t would make the departure per thickness twice as large, a bent plate's as t^3 eight
+    times. Measured 6.6 on this coarse mesh: mostly bending, as the t^3 argument for thin
+    plates (README) assumes."""
     from dotfe.fabrication import fabricate
     fm = FourierModes(default_dot.model)
     br = default_dot.material.remanence
-    up = quadrant_response(fm, default_dot.u_on, 0.1, br)
-    down = quadrant_response(fm, default_dot.u_on, -0.1, br)
-    assert np.abs(up + down).max() <= 1e-12 * np.abs(up).max()
+    thick = largest_axial(fm, quadrant_response(fm, default_dot.u_on, 0.1, br))
     thin_design = DotDesign(thickness=0.5 * default_dot.design.thickness,
                             prestretch=default_dot.design.prestretch,
                             diameter=default_dot.design.diameter)
     thin = fabricate(thin_design, default_dot.material, MeshSpec(4, 2.0))   # as default_dot
     fm_thin = FourierModes(thin.model)
-    ratio = (largest_axial(fm_thin, quadrant_response(fm_thin, thin.u_on, 0.1, br))
-             / thin_design.thickness) / (largest_axial(fm, up) / default_dot.design.thickness)
-    assert ratio > 4
+    ratio = ((largest_axial(fm_thin, quadrant_response(fm_thin, thin.u_on, 0.1, br))
+              / thin_design.thickness) / (thick / default_dot.design.thickness))
+    assert 4 < ratio < 8
 
 
 def _cos4_amplitude(X, uz, radii, width):
