@@ -102,3 +102,18 @@ def test_an_edited_and_rechecksummed_surface_is_refused_for_its_physics(tmp_path
     assert main(["margins", "--surface", str(path)]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "physically impossible" in err
+
+
+def test_the_quadrant_departure_falls_as_the_plate_thickens(shipped):
+    """quadrant_departure_over_thickness (``dotfe.quadrant``): the n = 4 load grows as t and the
+    n = 4 bending stiffness as t^3, so along lambda = 0.15 the departure per thickness at the
+    threshold falls as t grows from 0.1 to 0.25 mm, from over t (1.455 t at 0.1 mm, where the
+    3-D quadrant dot loses its state 36 % early) to under a tenth of it at 0.2 mm (0.8 % in 3-D).
+    Not outside that range: it is taken at each design's own B_c, which below 0.1 mm is a low
+    asymmetric onset (small fields) and past 0.25 mm falls with t."""
+    row = dict((r["thickness_mm"], r["quadrant_departure_over_thickness"])
+               for r in shipped.records
+               if r["prestretch"] == 0.15 and r.get("quadrant_departure_over_thickness"))
+    values = [row[t] for t in (0.1, 0.125, 0.15, 0.175, 0.2, 0.225, 0.25)]
+    assert all(a > b for a, b in zip(values, values[1:]))
+    assert row[0.1] > 1.0 and row[0.2] < 0.1
