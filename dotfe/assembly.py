@@ -145,7 +145,8 @@ def quadratic_element_matrices(Bt, At, w, k):
     the element matrices of a second variation int (B v)^T A (B u) dV. A vector element's
     function moves one component, so most of B is zero (the Fourier modes' B_c: 3 of 5 rows at
     most, B_n's part proportional to n: 1); the loops skip its zeros, summing the rest in the
-    same order (the same matrices to the last bit) at a third of the cost."""
+    same order (the same matrices to the last bit), in 0.6-0.85 of the time (the default
+    mesh's B_0, B_1 and B' of both groups: 1.0-1.5 against 1.4-1.8 ms)."""
     ne, nq, nc, nb = Bt.shape
     AB = np.empty((nc, nb))
     for e in range(ne):
