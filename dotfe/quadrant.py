@@ -26,7 +26,7 @@ the quadrants minus the one with the radial equivalent shows the same cos(4 thet
 within 4 % of it at 50 mT and 16 % below it at 250 mT, where the response is no longer linear
 (48 x 10 x 3 cells against the production axisymmetric mesh; 0 % against 4 elements through
 t at 50 mT); at (0.175, 0.15) and (0.2, 0.15) 4-9 % below it from 100 to 500 mT, where it
-reaches 0.11 and 0.08 t (``tests/test_quadrant.py`` checks a coarse mesh). There the 3-D dot with the quadrants loses its state at 269-280 mT, 36-37 % below
+reaches 0.11 and 0.08 t (``tests/test_quadrant.py`` checks a coarse mesh: marked long). There the 3-D dot with the quadrants loses its state at 269-280 mT, 36-37 % below
 the one with the radial equivalent; at t = 0.2 mm, where the response stays under a tenth of t
 at the threshold, the quadrants cost 0.8-0.9 %, and at (0.175, 0.15), 0.15 t, 1.7 % (README,
 issue 16). So the size of u_n at the threshold says

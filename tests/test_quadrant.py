@@ -8,8 +8,9 @@
   two discretizations of one integral, which agree to 4e-6 on 48 x 10 x 3 cells (the
   tolerance 1e-4 leaves room for the axisymmetric P2 interpolant of c).
 - The first-order response against the 3-D dot's quadrant-minus-radial state on a coarse
-  mesh (slow: a 3-D fabrication, some 25 s); the production meshes' comparison is in
-  ``dotfe/quadrant.py``'s docstring.
+  mesh (marked long: a 3-D fabrication, 25 s with PARDISO and 132 s with SuperLU, too long for
+  the CI suite's 10 minutes); the production meshes' comparison is in ``dotfe/quadrant.py``'s
+  docstring.
 """
 import numpy as np
 import pytest
@@ -106,7 +107,7 @@ def _cos4_amplitude(X, uz, radii, width):
     return np.array(out)
 
 
-@pytest.mark.slow
+@pytest.mark.long      # 25 s with PARDISO, 132 s with SuperLU (CI's): `make test-long`
 def test_the_3d_quadrant_dot_departs_as_the_first_order_response():
     """The default design on a coarse 3-D mesh (32 x 6 x 2, untilted field of 100 mT pointing
     down on the bump): the quadrant state minus the radial-equivalent one, Fourier-analysed
