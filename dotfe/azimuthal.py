@@ -313,6 +313,10 @@ class FourierModes:
         self._transform(n)
         return self._kept[n]
 
+    def axial_dofs(self):
+        """The mode basis' c dofs (the axial displacement's), nodal and on facets."""
+        return np.concatenate([self.basis.nodal_dofs[2], self.basis.facet_dofs[2]])
+
     def _transform(self, n):
         """The free-dof map T of mode n (u = T u_free), built once per n."""
         if n in self._transforms:

@@ -41,10 +41,10 @@ from dotfe.units import MU0
 
 def harmonic_coefficients(m):
     """(A_m, B_m) of the quadrant pattern's harmonic 4m (closed form of the integrals above)."""
-    lo, hi = 4 * m - 1, 4 * m + 1
-    s_lo, s_hi = np.sin(lo * np.pi / 4), np.sin(hi * np.pi / 4)
     if m == 0:
         return 2 * np.sqrt(2) / np.pi, 0.0
+    lo, hi = 4 * m - 1, 4 * m + 1
+    s_lo, s_hi = np.sin(lo * np.pi / 4), np.sin(hi * np.pi / 4)
     return (4 / np.pi) * (s_lo / lo + s_hi / hi), (4 / np.pi) * (s_lo / lo - s_hi / hi)
 
 
@@ -80,5 +80,4 @@ def quadrant_response(fm, u0, field_z, remanence, n=4, pressure=0.0):
 
 def largest_axial(fm, u_mode):
     """The largest |c| (m) of a mode vector: the amplitude of its axial displacement."""
-    axial = np.concatenate([fm.basis.nodal_dofs[2], fm.basis.facet_dofs[2]])
-    return float(np.abs(u_mode[axial]).max())
+    return float(np.abs(u_mode[fm.axial_dofs()]).max())

@@ -54,7 +54,7 @@ def test_the_n4_load_is_the_3d_models_quadrant_load(default_dot):
     fm = FourierModes(default_dot.model)
     R = fm.basis.doflocs[0]
     c = np.zeros(fm.basis.N)
-    axial = np.concatenate([fm.basis.nodal_dofs[2], fm.basis.facet_dofs[2]])
+    axial = fm.axial_dofs()
     c[axial] = (R[axial] / a) ** 4 * (1 - R[axial] / a)
     axisymmetric = harmonic_load(fm, material.remanence) @ c
     mesh = build_mesh(Mesh3DSpec(around=48, radial=10, through=3), a, t)
