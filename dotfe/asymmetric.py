@@ -19,9 +19,10 @@
   crossed zero (an onset); not negative, the negative eigenvalue lies far below zero, a mode
   confined to the first element at the axis of the compressed concave face, which the
   shift-invert solve for the eigenvalue nearest zero does not see. Such face modes are reported
-  apart (``surface_mode``), not taken as the snap's onset, since their wavelength is the mesh's;
-  past one, the eigenvalue nearest zero is no longer n's own (a grown negative eigenvalue of
-  the mode itself can hide behind a positive one as well), so n is not followed further.
+  apart (``surface_mode``), not taken as the snap's onset, since their wavelength is the mesh's.
+  Past one, n is followed by the number of negative eigenvalues of K_n (the inertia of its
+  LDL^T): one more than the face's is a mode that has crossed zero behind it, classified the
+  same way (a shell mode's onset, or another face mode).
 """
 from dataclasses import dataclass
 
@@ -154,6 +155,10 @@ def _crossing(path, tracer, probe, n, lo, hi):
     converged once that estimate moves by less than CROSSING_TOL (relative). Without a tracer,
     between the two path points."""
     ends = ((path[lo], probe.eigenvalue(lo, n)), (path[hi], probe.eigenvalue(hi, n)))
+    if not ends[0][1] > 0 > ends[1][1]:
+        # past a face mode the eigenvalue nearest zero at lo may not be the one that crosses:
+        # the last state known stable in n stands for the onset (the lower bound)
+        return path[lo].lam
     if tracer is None:
         return _interpolated(*ends)
     known = {id(p): v for p, v in ends}
@@ -229,6 +234,10 @@ class _PathModes:
             return value < 0 and participation_ratio(phi) >= FACE_MODE_PARTICIPATION
         return self._at("shell", k, n, unstable)
 
+    def negative_count(self, k, n):
+        """How many eigenvalues of K_n at path point k are negative (None: not known)."""
+        return self._at("count", k, n, self.fm.stiffness_negative_eigenvalues)
+
     def eigenvalue_at(self, point, n):
         return self.fm.lowest_eigenvalue(*self.args(point, n))
 
@@ -250,16 +259,16 @@ def path_stability(fab, snap, load, pressure=0.0, modes=DEFAULT_MODES, fm=None):
     # the least |load| at or past each point: no crossing after point k can come below it
     floor = np.minimum.accumulate([abs(p.lam) for p in path[fold::-1]])[::-1]
     checked = _spaced(path, fold)
-    pending = list(modes)
+    scan = _Scan(probe, modes)
     for before, k in zip([0] + checked[:-1], checked):
         # a crossing between the checked points before and k lies at or above floor[before]
         if onsets and floor[before] >= min(max(abs(path[lo].lam), abs(path[hi].lam))
                                            for lo, hi, _ in onsets):
             break                                   # no later onset can come first
-        for n in [n for n in pending if not probe.definite(k, n)]:
-            pending.remove(n)
-            lo, hi = (0, 0) if k == 0 else _bisect(lambda j: probe.definite(j, n), before, k)
-            _classify(probe, n, lo, hi, result, onsets, faces)
+        for n in [n for n in scan.pending if scan.turned(k, n)]:
+            lo, hi = (0, 0) if k == 0 else _bisect(lambda j: not scan.turned(j, n), before, k)
+            scan.classify(n, lo, hi, result, onsets, faces)
+        scan.settle(k)
     _first_onset(result, path, tracer, probe, onsets)
     _earliest_face(result, path, tracer, probe, faces)
     return result
@@ -282,18 +291,57 @@ def _spaced(path, fold, spacing=CHECK_SPACING):
     return kept + ([fold] if fold else [])
 
 
-def _classify(probe, n, lo, hi, result, onsets, faces):
-    """Mode n, K_n definite at path point lo and not at hi (or at the path's first point,
-    lo = hi = 0): where it turns indefinite, a negative eigenvalue nearest zero whose mode spans
-    the shell is the mode's own, just crossed; otherwise it is a mode of the compressed face
-    (confined to a few elements, or far below zero while the one nearest it is not negative),
-    and past it the eigenvalue nearest zero is no longer n's to follow."""
-    if not probe.shell_mode_unstable(hi, n):
+class _Scan:
+    """Which modes are still followed along a path, and how: by the sign of K_n (its Cholesky)
+    until it first turns indefinite; past a mode of the concave face, by the number of its
+    negative eigenvalues (``FourierModes.stiffness_negative_eigenvalues``), so that a shell
+    mode going unstable behind the face's is seen (at t = 0.325 mm, lambda = 0.2 the ON state
+    has face modes in n = 2-5; under suction n = 3, then n = 2, gain a second negative
+    eigenvalue whose mode is spread wider than the face's, participation near the crossing
+    0.02-0.03 and 0.09-0.16 against the face's 0.005; n = 2's crossing lies at 0.34, 0.48 and
+    0.39 P_cr on meshes of 1, 4 and 16 times the production mesh's unknowns)."""
+
+    def __init__(self, probe, modes):
+        self.probe = probe
+        self.pending = list(modes)
+        self.faces = {}            # n -> how many negative eigenvalues its face modes account for
+
+    def turned(self, k, n):
+        """Whether mode n has changed at path point k since it was last classified: K_n
+        indefinite, or past a face mode more negative eigenvalues than the face's."""
+        if n not in self.faces:
+            return not self.probe.definite(k, n)
+        count = self.probe.negative_count(k, n)
+        return count is not None and count > self.faces[n]
+
+    def settle(self, k):
+        """At checked path point k: a face mode that has turned stable again no longer counts
+        (a shell mode going unstable later would otherwise hide in its place)."""
+        for n, count in list(self.faces.items()):
+            now = self.probe.negative_count(k, n) if n in self.pending else None
+            if now is not None and now < count:
+                self.faces[n] = now
+
+    def classify(self, n, lo, hi, result, onsets, faces):
+        """Mode n turned between path points lo and hi (or at the path's first point, lo = hi =
+        0): a negative eigenvalue nearest zero whose mode spans the shell is the mode's own,
+        just crossed (an onset, or unstable at the start); otherwise it is a mode of the
+        compressed face (confined to a few elements, or far below zero while the one nearest
+        zero is not negative): recorded, and n followed on by its count of negative
+        eigenvalues (where a vanishing pivot leaves it unknown, n is left)."""
+        if self.probe.shell_mode_unstable(hi, n):
+            self.pending.remove(n)
+            if hi == 0:
+                result.unstable_at_start += (n,)    # not an onset on this path
+            else:
+                onsets.append((lo, hi, n))
+            return
         faces.append((lo, hi, n))
-    elif hi == 0:
-        result.unstable_at_start += (n,)            # not an onset on this path
-    else:
-        onsets.append((lo, hi, n))
+        count = self.probe.negative_count(hi, n)
+        if count is None:
+            self.pending.remove(n)
+        else:
+            self.faces[n] = count
 
 
 def _first_onset(result, path, tracer, probe, onsets):

@@ -376,13 +376,21 @@ class FourierModes:
         is > 0 (M_n is positive definite: Sylvester's inertia): one banded Cholesky, no
         eigen-solve. Where it is not, the omega^2 below zero may lie far below the one
         ``lowest_eigenvalue`` finds."""
+        return self._on_band(u0, n, pressure, extra, BandLayout.positive_definite)
+
+    def stiffness_negative_eigenvalues(self, u0, n, pressure=0.0, extra=None):
+        """How many omega^2 of mode n are negative at u0 (K_n plus ``extra``: the inertia of
+        its banded LDL^T, ``linear``); None where a pivot vanishes. A mode of the concave face
+        far below zero counts as one: a shell mode going unstable past it adds one more."""
+        return self._on_band(u0, n, pressure, extra, BandLayout.negative_eigenvalues)
+
+    def _on_band(self, u0, n, pressure, extra, test):
+        """test(layout, K) of mode n's free-dof K_n (plus ``extra``) at u0."""
         if n == 1:              # the axis condition a = -b is a change of variables
-            return self._band_layout(n).positive_definite(
-                self._reduced_stiffness(u0, n, pressure, extra))
+            return test(self._band_layout(n), self._reduced_stiffness(u0, n, pressure, extra))
         Kn = self.stiffness(u0, n, pressure)
         # n >= 2 holds dofs only: the band layout skips them, no free-dof slicing
-        return self._band_layout(n, full=True).positive_definite(
-            Kn if extra is None else Kn + extra)
+        return test(self._band_layout(n, full=True), Kn if extra is None else Kn + extra)
 
     def _reduced_stiffness(self, u0, n, pressure, extra):
         """K_n (plus ``extra``) on the free dofs, symmetrized; those of the last state are kept

@@ -15,6 +15,12 @@ A and S are (Haynsworth's inertia additivity).
 
 The tangents factorized here are symmetric (second derivatives of a potential; ``tests``
 check it), so the band is read from the upper triangle.
+
+Where a tangent is not positive definite, ``negative_eigenvalues`` counts how many of its
+eigenvalues are negative: by Sylvester's law of inertia, the number of negative pivots of its
+LDL^T (the Sturm-sequence count of structural stability codes). LAPACK has no banded symmetric
+indefinite factorization, so this one is compiled here, without pivoting: exact in exact
+arithmetic wherever no pivot vanishes, and checked against dense eigenvalues in ``tests``.
 """
 import numba
 import numpy as np
@@ -49,6 +55,56 @@ class BandLayout:
         """Whether the free-dof block of K is positive definite: its banded Cholesky, and no LU
         where that fails (the sign of a stability check needs no eigen-solve)."""
         return Factorized(self, K, sign_only=True).positive_definite
+
+    def negative_eigenvalues(self, K):
+        """How many eigenvalues of the free-dof block of K are negative (its inertia, from the
+        pivots of a banded LDL^T); None where a pivot vanishes (the count is then not known).
+        Layouts with border dofs are not counted (none of the Fourier modes' has any)."""
+        if len(self.border):
+            raise ValueError("inertia of a layout with border dofs is not implemented")
+        ab = self._upper_band(K)
+        count = _negative_pivots(ab, self.half_width)
+        return None if count < 0 else int(count)
+
+    def _upper_band(self, K):
+        """K's free-dof block in LAPACK's upper band storage, the half-width found as
+        ``Factorized`` finds it."""
+        K = K.tocsr()
+        empty = np.zeros((self.n_band, 0)), np.zeros((0, 0))
+        while True:
+            w = self.half_width
+            ab = np.zeros((w + 1, self.n_band), order="F")
+            widest = _scatter(K.indptr, K.indices, K.data, self.position, self.n_band, w,
+                              False, ab, *empty)
+            if widest == w:
+                return ab
+            self.half_width = widest
+
+
+@numba.njit(cache=True)
+def _negative_pivots(ab, w):
+    """The number of negative pivots of the LDL^T (no pivoting) of the symmetric band matrix
+    whose upper triangle ab holds (A[i, j] = ab[w + i - j, j], i <= j), factorized in place;
+    -1 where a pivot is zero or not finite."""
+    n = ab.shape[1]
+    row = np.empty(w + 1)
+    negative = 0
+    for k in range(n):
+        d = ab[w, k]
+        if d == 0.0 or not np.isfinite(d):
+            return -1
+        if d < 0.0:
+            negative += 1
+        last = min(n - 1, k + w)
+        for j in range(k + 1, last + 1):            # row k of the remaining matrix
+            row[j - k] = ab[w + k - j, j]
+        for j in range(k + 1, last + 1):            # A[i, j] -= A[k, i] A[k, j] / d, i <= j
+            f = row[j - k] / d
+            if f == 0.0:
+                continue
+            for i in range(k + 1, j + 1):
+                ab[w + i - j, j] -= f * row[i - k]
+    return negative
 
 
 @numba.njit(cache=True)

@@ -295,6 +295,49 @@ def test_a_thick_dot_at_rest_has_the_face_mode_the_frequencies_do_not_show():
     assert again.surface_onsets == res.surface_onsets
 
 
+@pytest.mark.slow
+def test_a_shell_mode_behind_the_face_mode_is_found_by_its_inertia():
+    """t = 0.325 mm, lambda = 0.2 (production mesh): the ON state's concave face (smallest
+    stretch 0.36) has a face mode in n = 2 and 3 at rest, K_n indefinite with one negative
+    eigenvalue far below zero. Under suction a second one crosses zero in n = 3 whose mode
+    spans more than the face (participation at least FACE_MODE_PARTICIPATION). The check
+    follows n past the face mode by the count of negative eigenvalues (LDL^T inertia, equal to
+    the dense count here) and finds that onset below 0.45 P_cr, where the writing check finds
+    the pressurized state unstable from its start: the two checks agree. (Before, n was left
+    at its face mode and the suction path's effective P_cr was 0.96 P_cr.) Mesh study of the
+    crossings (the eigenvalue nearest zero along the path, 1, 4 and 16 times the unknowns):
+    n = 2 near 51, 71 and 56 kPa, n = 3 near 34 and 41 kPa (1 and 4 times), of P_cr 149.6, 146.8
+    and 145.1 kPa: the mode localizes towards the face as it goes negative, and its crossing
+    is not mesh-converged (n = 2 moves by up to 39 %, not monotonically)."""
+    from dotfe.asymmetric import FACE_MODE_PARTICIPATION, path_stability
+    from dotfe.fabrication import fabricate
+    from dotfe.loading import critical_load, pressurize
+    from dotfe.stability import participation_ratio
+    fab = fabricate(DotDesign(thickness=0.325e-3, prestretch=0.2), Material(), MeshSpec())
+    fm, ndofs = FourierModes(fab.model), fab.model.ndofs
+
+    def dense_count(u, n, dP):
+        return int(np.sum(np.linalg.eigvalsh(fm._reduced_stiffness(u, n, dP, None).toarray())
+                          < 0))
+    for n in (2, 3):
+        assert fm.lowest_eigenvalue(fab.u_on, n) > 0
+        assert fm.stiffness_negative_eigenvalues(fab.u_on, n) == dense_count(fab.u_on, n, 0) == 1
+    snap = critical_load(fab, fab.u_on, "pressure")
+    p_cr = snap.critical_load
+    ps = path_stability(fab, snap, "pressure", modes=(2, 3), fm=fm)
+    assert ps.surface_mode == 2 and ps.surface_load == (0.0, 0.0)
+    assert ps.mode == 3 and 0 < ps.load < 0.45 * p_cr
+    k = next(i for i, p in enumerate(snap.path) if p.lam > ps.load)     # just past the onset
+    u, dP = snap.path[k].u[:ndofs], -snap.path[k].lam
+    assert fm.stiffness_negative_eigenvalues(u, 3, dP) == dense_count(u, 3, dP) == 2
+    w2, phi = fm.lowest_mode(u, 3, dP)
+    assert w2 < 0 and participation_ratio(phi) >= FACE_MODE_PARTICIPATION
+    level = -0.45 * p_cr
+    held = pressurize(fab, fab.u_on, level)
+    writing = critical_load(fab, held, "field", level)
+    assert path_stability(fab, writing, "field", level, modes=(2, 3), fm=fm).unstable_at_start
+
+
 @pytest.mark.parametrize("load", ["pressure", "field"])
 def test_the_onset_is_at_the_first_path_point_whose_eigenvalue_is_negative(default_dot, load):
     """The check scans the path for the first point where K_1 is indefinite (one Cholesky a

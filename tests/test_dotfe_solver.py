@@ -89,6 +89,33 @@ def test_the_band_follows_each_matrix_whatever_the_last_one_was():
         assert np.abs(factors.solve(b) - np.linalg.solve(A, b)).max() <= 1e-12
 
 
+def test_the_negative_eigenvalue_count_is_sylvesters_inertia():
+    """``BandLayout.negative_eigenvalues`` counts the negative pivots of an LDL^T: by
+    Sylvester's law of inertia the number of negative eigenvalues. Against numpy's dense
+    eigenvalues on random symmetric band matrices with none, a few and many below zero, in
+    a band order that is not the identity; and a vanishing first pivot (a matrix whose
+    inertia it cannot give) is None, not a guess."""
+    import scipy.sparse as sp
+    from dotfe.linear import BandLayout
+    rng = np.random.default_rng(5)
+    n, w = 120, 6
+    order = np.arange(n)[::-1]                  # the band read backwards: the same band
+    counts = []
+    for shift in (3.0, 1.0, 0.0, -1.0):
+        A = np.zeros((n, n))
+        for k in range(w + 1):
+            v = rng.standard_normal(n - k)
+            A += np.diag(v, k) + (np.diag(v, -k) if k else 0)
+        A += shift * w * np.eye(n)
+        expected = int(np.sum(np.linalg.eigvalsh(A) < 0))
+        counts.append(expected)
+        assert BandLayout(n, np.arange(n), order).negative_eigenvalues(sp.csr_matrix(A)) \
+            == expected
+    assert counts[0] == 0 and 0 < counts[1] < counts[2] < counts[3]
+    swap = sp.csr_matrix(np.array([[0.0, 1.0], [1.0, 0.0]]))      # eigenvalues -1 and 1
+    assert BandLayout(2, np.arange(2)).negative_eigenvalues(swap) is None
+
+
 def test_the_indenters_height_is_eliminated_exactly(default_dot):
     """The indenter's height, outside the band, by its Schur complement: the bordered solve
     equals the dense one and the definiteness is the whole matrix's."""

@@ -117,3 +117,26 @@ def test_the_quadrant_departure_falls_as_the_plate_thickens(shipped):
     values = [row[t] for t in (0.1, 0.125, 0.15, 0.175, 0.2, 0.225, 0.25)]
     assert all(a > b for a, b in zip(values, values[1:]))
     assert row[0.1] > 1.0 and row[0.2] < 0.1
+
+
+def test_a_dot_unstable_under_suction_snaps_on_the_suction_path_before_it(shipped):
+    """Two checks of one state agree: where the ON state pressurized to a suction level is
+    already unstable in some mode (ON -> OFF B_c recorded 0: the pressure alone is past the
+    asymmetric threshold), the suction path from dP = 0 meets its own onset (the effective P_cr,
+    the lower of the fold and the first asymmetric onset) before that level. Before the count
+    of negative eigenvalues followed modes past the concave face's (``dotfe.asymmetric``),
+    three thick designs broke this: (0.25, 0.2) and (0.3, 0.175) at -0.9 P_cr and
+    (0.325, 0.2) at -0.45 P_cr, whose suction paths carried effective P_cr of 0.96-1.0 P_cr."""
+    fractions = shipped.grid.pressure_fraction
+    checked = 0
+    for r in shipped.records:
+        if r["status"] != "done" or not r.get("critical_pressure_kPa"):
+            continue
+        p_cr = r["critical_pressure_kPa"]
+        effective = min(v for v in (p_cr, r.get("critical_pressure_asymmetric_kPa"))
+                        if v is not None)
+        for s, b_c in zip(fractions, r["critical_field_on_to_off_asymmetric_mT"]):
+            if s < 0 and b_c == 0.0:
+                checked += 1
+                assert effective < abs(s) * p_cr, (r["thickness_mm"], r["prestretch"], s)
+    assert checked >= 50           # 57 (level, design) pairs in the file built 2026-12-22
