@@ -62,22 +62,23 @@ class BandLayout:
         Layouts with border dofs are not counted (none of the Fourier modes' has any)."""
         if len(self.border):
             raise ValueError("inertia of a layout with border dofs is not implemented")
-        ab = self._upper_band(K)
+        ab, _, _ = self.upper_band(K.tocsr())
         count = _negative_pivots(ab, self.half_width)
         return None if count < 0 else int(count)
 
-    def _upper_band(self, K):
-        """K's free-dof block in LAPACK's upper band storage, the half-width found as
-        ``Factorized`` finds it."""
-        K = K.tocsr()
-        empty = np.zeros((self.n_band, 0)), np.zeros((0, 0))
+    def upper_band(self, K):
+        """The free-dof block of csr K: its band in LAPACK's upper storage (``pbtrf``'s) and
+        its border blocks K_be, K_ee. The half-width is the last matrix's, checked by the
+        scatter (and the scatter redone where this matrix's differs)."""
+        nb, ne = self.n_band, len(self.border)
         while True:
             w = self.half_width
-            ab = np.zeros((w + 1, self.n_band), order="F")
-            widest = _scatter(K.indptr, K.indices, K.data, self.position, self.n_band, w,
-                              False, ab, *empty)
+            K_be, K_ee = np.zeros((nb, ne)), np.zeros((ne, ne))
+            ab = np.zeros((w + 1, nb), order="F")        # LAPACK's layout: no copy
+            widest = _scatter(K.indptr, K.indices, K.data, self.position, nb, w, False, ab,
+                              K_be, K_ee)
             if widest == w:
-                return ab
+                return ab, K_be, K_ee
             self.half_width = widest
 
 
@@ -147,17 +148,8 @@ class Factorized:
         K = K.tocsr()
         nb, ne = layout.n_band, len(layout.border)
         self.nb, self.ne = nb, ne
-        csr = (K.indptr, K.indices, K.data, layout.position, nb)
-        # the band's half-width: the last matrix's, checked (and if need be redone) by the scatter
-        w = layout.half_width
-        while True:
-            K_be, K_ee = np.zeros((nb, ne)), np.zeros((ne, ne))
-            ab = np.zeros((w + 1, nb), order="F")        # LAPACK's layout: no copy
-            widest = _scatter(*csr, w, False, ab, K_be, K_ee)
-            if widest == w:
-                break
-            w = layout.half_width = widest
-        self.w = w
+        ab, K_be, K_ee = layout.upper_band(K)
+        w = self.w = layout.half_width
         factor, info = lapack.dpbtrf(ab, overwrite_ab=1)
         self.positive_definite = info == 0
         if self.positive_definite:
@@ -167,7 +159,8 @@ class Factorized:
             return
         else:
             ab = np.zeros((3 * w + 1, nb), order="F")
-            _scatter(*csr, w, True, ab, np.zeros((nb, ne)), np.zeros((ne, ne)))
+            _scatter(K.indptr, K.indices, K.data, layout.position, nb, w, True, ab,
+                     np.zeros((nb, ne)), np.zeros((ne, ne)))
             lu, piv, info = lapack.dgbtrf(ab, w, w, overwrite_ab=1)
             if info > 0:
                 raise FloatingPointError("singular tangent")
