@@ -52,6 +52,23 @@ def test_dot3d_passes_the_load_options_and_prints_every_load(monkeypatch, capsys
     assert main(["dot3d", "--no-pressure", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert not seen["pressure"] and seen["indenter"] and out["blocking_force_mN"] == 59.75
+    assert seen["writing"]
+
+
+def test_dot3d_without_the_writing_runs_p_cr_alone(capsys):
+    """``--no-writing --no-indenter``: fabrication and the suction ramp only, on the coarsest
+    O-grid (16 x 3 x 1, SuperLU): P_cr and its fold are there, no field was ramped (neither at
+    dP = 0 nor under the assist), the table says so, and the command succeeds."""
+    code = main(["dot3d", "--thickness-mm", "0.2", "--prestretch", "0.15", "--mesh-3d", "16",
+                 "3", "1", "--solver", "superlu", "--no-writing", "--no-indenter", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and "writing" not in out["step_seconds"]
+    assert out["critical_field_mT"] is None and out["snapped"] is None
+    assert out["critical_field_assisted_mT"] is None and out["assist_pressure_kPa"] is None
+    assert 0 < out["critical_pressure_kPa"] <= out["pressure_fold_kPa"]
+    from dotfe.solid3d.characterize import Characterization3D, table
+    text = table(Characterization3D(**out))
+    assert "critical field ON->OFF (dP=0)      not computed" in text
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -59,7 +76,8 @@ def test_dot3d_passes_the_load_options_and_prints_every_load(monkeypatch, capsys
     (["--mesh-3d", "12", "3", "1"], "around must be a multiple of 8"),
     (["--mesh-3d", "16", "0", "1"], "radial must be a positive integer"),
     (["--assist-pressure-kPa", "30"], "--assist-pressure-kPa must be negative"),
-    (["--assist-pressure-kPa", "-30", "--no-pressure"], "contradict each other")])
+    (["--assist-pressure-kPa", "-30", "--no-pressure"], "contradict each other"),
+    (["--assist-pressure-kPa", "-30", "--no-writing"], "--no-writing contradict")])
 def test_dot3d_refuses_a_bad_mesh_or_tilt_in_one_line(argv, message, capsys):
     assert main(["dot3d", *argv]) == 2
     err = capsys.readouterr().err

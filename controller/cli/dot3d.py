@@ -1,7 +1,7 @@
 """``braille-sim dot3d``: one dot in 3-D (``dotfe.solid3d``): fabrication, the tilted field
 through the snap ON -> OFF at dP = 0, the critical pressure P_cr and the field under the
-pressure assist dP = -0.45 P_cr (``--no-pressure`` skips both), and the flat indenter's blocking
-force (``--no-indenter`` skips it)."""
+pressure assist dP = -0.45 P_cr (``--no-pressure`` skips both, ``--no-writing`` the two field
+ramps), and the flat indenter's blocking force (``--no-indenter`` skips it)."""
 import dataclasses
 import json
 
@@ -48,6 +48,9 @@ def register(sub):
     p.add_argument("--assist-pressure-kPa", type=number, default=None,
                    help="chamber pressure difference of the assisted writing, < 0 (suction; "
                         "default -0.45 P_cr, the 3-D model's own P_cr)")
+    p.add_argument("--no-writing", action="store_true",
+                   help="skip the field ramps (at dP = 0 and under the assist): with "
+                        "--no-indenter, P_cr alone")
     p.add_argument("--no-indenter", action="store_true",
                    help="skip the blocking force (the flat indenter, 0.8 D, pressed on the pole)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -64,8 +67,10 @@ def run(args):
     if args.assist_pressure_kPa is not None and not args.assist_pressure_kPa < 0:
         raise ValueError(f"--assist-pressure-kPa must be negative (suction helps ON->OFF), got "
                          f"{args.assist_pressure_kPa:g}")
-    if args.assist_pressure_kPa is not None and args.no_pressure:
-        raise ValueError("--assist-pressure-kPa and --no-pressure contradict each other")
+    for skipped in ("no_pressure", "no_writing"):
+        if args.assist_pressure_kPa is not None and getattr(args, skipped):
+            raise ValueError(f"--assist-pressure-kPa and --{skipped.replace('_', '-')} "
+                             f"contradict each other")
     around, ring, through = args.mesh_3d
     spec = Mesh3DSpec(around, ring, through, half=not args.full_model)   # checks the counts
     cfg = load_config(args.config)
@@ -78,6 +83,7 @@ def run(args):
                             tilt_deg=args.tilt_deg, backend=args.solver,
                             say=lambda text: say(text.lstrip('. ')),   # stderr, --json too
                             pressure=not args.no_pressure, indenter=not args.no_indenter,
-                            assist_pressure_kPa=args.assist_pressure_kPa)
+                            assist_pressure_kPa=args.assist_pressure_kPa,
+                            writing=not args.no_writing)
     print(json.dumps(dataclasses.asdict(result)) if args.json else table(result))
-    return 0 if result.snapped else 1
+    return 1 if result.snapped is False else 0        # a writing that did not snap

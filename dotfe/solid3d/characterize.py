@@ -33,9 +33,10 @@ class Characterization3D:
     tilt_deg: float
     height_mid_mm: float
     height_top_mm: float
-    critical_field_mT: float           # the jump that takes the dot over: the snap
+    critical_field_mT: float           # the jump that takes the dot over: the snap (None:
+                                       # the writing not run)
     local_jumps_mT: list               # jumps before it that leave the dot ON (local folds)
-    snapped: bool                      # the snap ended in the dimple
+    snapped: bool                      # the snap ended in the dimple (None: not run)
     path_points: int
     seconds: float
     critical_pressure_kPa: float = None      # suction that snaps the bump on its own
@@ -50,29 +51,34 @@ class Characterization3D:
 
 
 def characterize3d(design, material, spec, remanence="quadrant", tilt_deg=1.0, backend=None,
-                   say=None, pressure=True, indenter=True, assist_pressure_kPa=None):
-    """Fabricate ``design`` on the 3-D mesh ``spec``, snap it ON -> OFF by the tilted field,
-    then (``pressure``) P_cr and B_c at dP = ``assist_pressure_kPa`` (default -0.45 P_cr), and
-    (``indenter``) the blocking force."""
+                   say=None, pressure=True, indenter=True, assist_pressure_kPa=None,
+                   writing=True):
+    """Fabricate ``design`` on the 3-D mesh ``spec``, (``writing``) snap it ON -> OFF by the
+    tilted field, then (``pressure``) P_cr and, with ``writing``, B_c at dP =
+    ``assist_pressure_kPa`` (default -0.45 P_cr), and (``indenter``) the blocking force."""
     say = say or (lambda text: None)
     t0 = time.perf_counter()
     clock = _Clock()
     say("... fabrication (3-D)")
     dot = clock("fabrication", fabricate3d, design, material, spec, remanence, backend)
-    say(f"... writing ON->OFF, field tilted {tilt_deg:g} deg")
-    snap = clock("writing", field_ramp, dot, dot.u_on, tilt_deg, keep_states=False)
     h_mid, h_top = dot.heights()
     c = Characterization3D(
         design.thickness * 1e3, design.prestretch, design.diameter * 1e3,
         f"{spec.around} around x {spec.radial} ring x {spec.through} through t, 27-node hexes, "
         f"{'half' if spec.half else 'full'} model", dot.model.ndofs, dot.solver.backend,
-        remanence, tilt_deg, h_mid * 1e3, h_top * 1e3, snap.critical_field * 1e3,
-        [j[0] * 1e3 for j in snap.jumps[:-1]], snap.snapped, len(snap.fields), 0.0)
-    if not snap.landed:
-        c.notes.append("writing: past B_c the relaxation did not settle (where the dot lands "
-                       "is not known)")
+        remanence, tilt_deg, h_mid * 1e3, h_top * 1e3, None, [], None, 0, 0.0)
+    if writing:
+        say(f"... writing ON->OFF, field tilted {tilt_deg:g} deg")
+        snap = clock("writing", field_ramp, dot, dot.u_on, tilt_deg, keep_states=False)
+        c.critical_field_mT, c.snapped = snap.critical_field * 1e3, snap.snapped
+        c.local_jumps_mT = [j[0] * 1e3 for j in snap.jumps[:-1]]
+        c.path_points = len(snap.fields)
+        if not snap.landed:
+            c.notes.append("writing: past B_c the relaxation did not settle (where the dot "
+                           "lands is not known)")
     if pressure:
-        _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say)
+        _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa if writing else False, clock,
+                        say)
     if indenter:
         say("... reading: the indenter pressed on the pole")
         try:
@@ -86,7 +92,7 @@ def characterize3d(design, material, spec, remanence="quadrant", tilt_deg=1.0, b
 
 
 def _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say):
-    """P_cr, then B_c at the assisting suction, into ``c``."""
+    """P_cr, then B_c at the assisting suction (None: at -0.45 P_cr; False: not), into ``c``."""
     say("... suction: the critical pressure")
     try:
         ps = clock("critical pressure", critical_pressure, dot, dot.u_on, keep_states=False)
@@ -101,6 +107,8 @@ def _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say):
                            "(a symmetric state at a bifurcation)")
     except PathFailure as err:
         c.notes.append(f"critical pressure: {err}")
+    if assist_pressure_kPa is False:
+        return
     if assist_pressure_kPa is None:
         if c.critical_pressure_kPa is None:
             return
@@ -152,9 +160,10 @@ def table(c):
         f"  height, mid-surface               {c.height_mid_mm:.4f} mm",
         f"  critical pressure P_cr (suction)  "
         f"{_value(c.critical_pressure_kPa, '.2f', 'kPa')}{fold}",
-        f"  critical field ON->OFF (dP=0)      {c.critical_field_mT:.1f} mT   "
-        f"({c.remanence} remanence, field tilted {c.tilt_deg:g} deg"
-        f"{'' if c.snapped else '; NOT through to the dimple'})",
+        f"  critical field ON->OFF (dP=0)      " + (
+            "not computed" if c.critical_field_mT is None else
+            f"{c.critical_field_mT:.1f} mT   ({c.remanence} remanence, field tilted "
+            f"{c.tilt_deg:g} deg{'' if c.snapped else '; NOT through to the dimple'})"),
         f"  critical field ON->OFF (dP={at or '-0.45 P_cr'})  {assisted}",
         f"  blocking force (dP=0)             {_value(c.blocking_force_mN, '.2f', 'mN')}",
         f"  local jumps before the snap        {local} (mT; the dot stays ON)"]
