@@ -85,8 +85,23 @@ def _azimuthal_lines(r):
         else:
             drop = f", {100 * (1 - value / axi):.1f} % below the axisymmetric" if axi else ""
             lines.append(f"  {name}: ASYMMETRIC, mode n = {mode} goes unstable at {value:.1f} "
-                         f"{unit}{drop} value (which is then an upper bound)")
+                         f"{unit}{drop} value (which is then an upper bound)"
+                         + (BEHIND_FACE if _behind_face(r, path, mode) else ""))
     return lines + _quadrant_lines(r) + _surface_lines(r)
+
+
+# measured at (0.325, 0.2): issue 16's note of 2026-12-22 and ``dotfe.asymmetric._Scan``
+BEHIND_FACE = ("; it crossed behind a mode of the concave face in the same n, and such a "
+               "crossing moves with the mesh (up to 39 % at t = 0.325 mm, lambda = 0.2)")
+
+
+def _behind_face(r, path, mode):
+    """Whether the dP = 0 onset of mode n on ``path`` came past a face mode of the same n (one
+    of the ON state's, or the path's earliest)."""
+    if mode in (r.surface_modes_on or ()):
+        return True
+    return any(o["path"] == path and o["pressure_kPa"] == 0 and o["mode"] == mode
+               for o in r.surface_onsets)
 
 
 def _quadrant_lines(r):

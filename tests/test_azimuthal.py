@@ -379,3 +379,27 @@ def test_a_mode_unstable_only_before_the_fold_is_found():
              if not fm.stiffness_positive_definite(p.u[:ndofs], 3))
     assert snap.path[k - 1].lam < ps.load < snap.path[k].lam < snap.critical_load
     assert 0.94 * ps.load < 420.3e-3 < ps.load
+
+
+def test_the_report_says_when_an_onset_came_behind_a_face_mode():
+    """`braille-sim dot` marks an onset whose mode n already had a mode of the concave face
+    (at rest, or earlier on the same path): such a crossing moves with the mesh (issue 16's
+    mesh study at (0.325, 0.2)); an onset in an n without one is not marked."""
+    from dotfe.characterize import Characterization
+    from dotfe.report import BEHIND_FACE, dot_report
+    r = Characterization(0.325, 0.2, 1.45, 6, 17)
+    r.height_mid_mm, r.height_top_mm = 0.57, 0.50
+    r.critical_pressure_kPa, r.critical_field_mT, r.blocking_force_mN = 149.6, 692.0, 107.0
+    r.azimuthal_modes, r.azimuthal_frequency_on_Hz, r.wrinkled = 3, [8e3, 1e4, 1.7e4], False
+    r.surface_modes_on = [2, 3]
+    r.asymmetric_mode_pressure, r.critical_pressure_asymmetric_kPa = 3, 33.9
+    r.asymmetric_mode_writing, r.critical_field_asymmetric_mT = 1, 359.2
+    lines = dot_report(r).splitlines()
+    suction = next(line for line in lines if line.strip().startswith("suction:"))
+    writing = next(line for line in lines if line.strip().startswith("writing ON->OFF:"))
+    assert suction.endswith(BEHIND_FACE) and BEHIND_FACE not in writing
+    r.surface_modes_on = []
+    r.surface_onsets = [{"path": "writing", "pressure_kPa": 0.0, "mode": 1, "load": [0.2, 0.21]}]
+    lines = dot_report(r).splitlines()
+    assert BEHIND_FACE in next(line for line in lines if "writing ON->OFF:" in line)
+    assert BEHIND_FACE not in next(line for line in lines if line.strip().startswith("suction:"))
