@@ -77,8 +77,7 @@ def characterize3d(design, material, spec, remanence="quadrant", tilt_deg=1.0, b
             c.notes.append("writing: past B_c the relaxation did not settle (where the dot "
                            "lands is not known)")
     if pressure:
-        _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa if writing else False, clock,
-                        say)
+        _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say, assisted=writing)
     if indenter:
         say("... reading: the indenter pressed on the pole")
         try:
@@ -91,8 +90,8 @@ def characterize3d(design, material, spec, remanence="quadrant", tilt_deg=1.0, b
     return c
 
 
-def _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say):
-    """P_cr, then B_c at the assisting suction (None: at -0.45 P_cr; False: not), into ``c``."""
+def _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say, assisted=True):
+    """P_cr, then (``assisted``) B_c at the assisting suction, into ``c``."""
     say("... suction: the critical pressure")
     try:
         ps = clock("critical pressure", critical_pressure, dot, dot.u_on, keep_states=False)
@@ -107,7 +106,7 @@ def _pressure_steps(c, dot, tilt_deg, assist_pressure_kPa, clock, say):
                            "(a symmetric state at a bifurcation)")
     except PathFailure as err:
         c.notes.append(f"critical pressure: {err}")
-    if assist_pressure_kPa is False:
+    if not assisted:
         return
     if assist_pressure_kPa is None:
         if c.critical_pressure_kPa is None:
