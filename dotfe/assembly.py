@@ -16,23 +16,32 @@ from dotfe.material import _point
 
 
 @numba.njit(cache=True)
-def element_arrays(Bt, u_local, dV, G, K, with_tangent, rf, zf):
-    """Element forces f (ne, nb), tangents k (ne, nb, nb) and the smallest det F.
+def element_arrays(Bt, u_local, dV, G, K, with_tangent, rf, zf, position, nnz):
+    """Element forces f (ne, nb), the tangent's CSR data (nnz,) and the smallest det F.
 
     Bt is the gradient operator laid out (element, point, component, function) so that each
     point's work reads contiguous memory; u_local is (element, function). A u_r function
     (local indices rf) enters only F_rr, F_rz and F_tt, a u_z function (zf) only F_zr and F_zz:
-    the loops run over these entries of B alone, half of them (twice as fast).
+    the loops run over these entries of B alone, half of them (twice as fast). Each element's
+    (u_r, u_r), (u_r, u_z) and (u_z, u_z) blocks are summed in small dense arrays and added
+    into the data at ``position`` (``CsrPattern.position``, (ne, nb, nb)) in the order a
+    bincount over the element matrices would add them: the same sums to the last bit, without
+    the (ne, nb, nb) array (0.8 of the time of the loops that filled it).
     """
     ne, nq, nc, nb = Bt.shape
     nr, nz = len(rf), len(zf)
     f = np.zeros((ne, nb))
-    k = np.zeros((ne, nb, nb)) if with_tangent else np.zeros((0, nb, nb))
-    F, P, A = np.empty(nc), np.empty(nc), np.empty((nc, nc))
+    data = np.zeros(nnz if with_tangent else 0)
+    F, P, A, dJ = np.empty(nc), np.empty(nc), np.empty((nc, nc)), np.empty(nc)
     br, bz = np.empty((nr, 3)), np.empty((nz, 2))        # B's entries (rr, rz, tt), (zr, zz)
     ABr, ABz = np.empty((nc, nr)), np.empty((nc, nz))    # w A B on the u_r and u_z columns
+    krr, krz, kzz = np.empty((nr, nr)), np.empty((nr, nz)), np.empty((nz, nz))
+    ke = np.empty((nb, nb))
     min_det = np.inf
     for e in range(ne):
+        krr[:, :] = 0.0
+        krz[:, :] = 0.0
+        kzz[:, :] = 0.0
         for q in range(nq):
             B = Bt[e, q]
             for a in range(nr):
@@ -53,8 +62,8 @@ def element_arrays(Bt, u_local, dV, G, K, with_tangent, rf, zf):
             det = (F[0] * F[3] - F[1] * F[2]) * F[4]
             min_det = min(min_det, det)
             if det <= 0.0:
-                return f, k, min_det
-            _point(F, G, K, P, A, with_tangent)
+                return f, data, min_det
+            _point(F, G, K, P, A, with_tangent, dJ)
             w = dV[e, q]
             for a in range(nr):
                 f[e, rf[a]] += (br[a, 0] * P[0] + br[a, 1] * P[1] + br[a, 2] * P[4]) * w
@@ -71,18 +80,27 @@ def element_arrays(Bt, u_local, dV, G, K, with_tangent, rf, zf):
             for a in range(nr):
                 b0, b1, b4 = br[a, 0], br[a, 1], br[a, 2]
                 for b in range(nr):
-                    k[e, rf[a], rf[b]] += b0 * ABr[0, b] + b1 * ABr[1, b] + b4 * ABr[4, b]
+                    krr[a, b] += b0 * ABr[0, b] + b1 * ABr[1, b] + b4 * ABr[4, b]
                 for b in range(nz):
-                    k[e, rf[a], zf[b]] += b0 * ABz[0, b] + b1 * ABz[1, b] + b4 * ABz[4, b]
+                    krz[a, b] += b0 * ABz[0, b] + b1 * ABz[1, b] + b4 * ABz[4, b]
             for a in range(nz):
                 b2, b3 = bz[a, 0], bz[a, 1]
                 for b in range(nz):
-                    k[e, zf[a], zf[b]] += b2 * ABz[2, b] + b3 * ABz[3, b]
-        if with_tangent:                 # the (u_z, u_r) block by symmetry
-            for a in range(nr):
+                    kzz[a, b] += b2 * ABz[2, b] + b3 * ABz[3, b]
+        if with_tangent:
+            for a in range(nr):                  # the (u_z, u_r) block by symmetry
+                for b in range(nr):
+                    ke[rf[a], rf[b]] = krr[a, b]
                 for b in range(nz):
-                    k[e, zf[b], rf[a]] = k[e, rf[a], zf[b]]
-    return f, k, min_det
+                    ke[rf[a], zf[b]] = krz[a, b]
+                    ke[zf[b], rf[a]] = krz[a, b]
+            for a in range(nz):
+                for b in range(nz):
+                    ke[zf[a], zf[b]] = kzz[a, b]
+            for i in range(nb):
+                for j in range(nb):
+                    data[position[e, i, j]] += ke[i, j]
+    return f, data, min_det
 
 
 def component_functions(B):
@@ -111,6 +129,7 @@ class CsrPattern:
         self.indptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int32)
         self.shape = (ndofs, ndofs)
         self.nnz = len(unique)
+        self.element_position = self.position.reshape(dofs.shape[0], nb, nb)   # k[e, i, j]'s
 
     def matrix(self, k_local):
         """CSR matrix of element matrices k_local (nelems, Nbfun, Nbfun)."""

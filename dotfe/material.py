@@ -11,12 +11,14 @@ import numpy as np
 
 
 @numba.njit(cache=True, fastmath=False)
-def _point(f, G, K, P, A, with_tangent):
+def _point(f, G, K, P, A, with_tangent, dJ):
+    """P and (``with_tangent``) A at one point of F components f; dJ (5,) is scratch (dJ/dF
+    on return): a per-point array allocated here cost a tenth of an assembly."""
     frr, frz, fzr, fzz, ftt = f[0], f[1], f[2], f[3], f[4]
     det2 = frr * fzz - frz * fzr
     J = det2 * ftt
     I1 = frr * frr + frz * frz + fzr * fzr + fzz * fzz + ftt * ftt
-    dJ = np.array([fzz * ftt, -fzr * ftt, -frz * ftt, frr * ftt, det2])
+    dJ[0], dJ[1], dJ[2], dJ[3], dJ[4] = fzz * ftt, -fzr * ftt, -frz * ftt, frr * ftt, det2
     Jm23 = J ** (-2.0 / 3.0)
     # W_iso = G/2 (a I1 - 3) with a = J^(-2/3); da = -2/3 J^(-5/3) dJ
     c_da = -2.0 / 3.0 * Jm23 / J
@@ -48,8 +50,9 @@ def _kernel(F, G, K, with_tangent):
     A = np.empty((5, 5, n))
     p = np.empty(5)
     a = np.empty((5, 5))
+    dJ = np.empty(5)
     for k in range(n):
-        _point(F[:, k].copy(), G, K, p, a, with_tangent)
+        _point(F[:, k].copy(), G, K, p, a, with_tangent, dJ)
         P[:, k] = p
         if with_tangent:
             A[:, :, k] = a

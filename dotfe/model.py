@@ -141,14 +141,16 @@ class DotModel:
     def internal(self, u, with_tangent=True):
         """Internal force f_int(u) and its tangent (csr) or None."""
         u_local = np.ascontiguousarray(u[self.dofs].T)
-        f_local, k_local, min_det = element_arrays(self._Bt, u_local, self.dV, self.G, self.K,
-                                                   with_tangent, *self._functions)
+        pattern = self._pattern
+        f_local, data, min_det = element_arrays(self._Bt, u_local, self.dV, self.G, self.K,
+                                                with_tangent, *self._functions,
+                                                pattern.element_position, pattern.nnz)
         if min_det <= 0.0:
             raise FloatingPointError("element inverted (det F <= 0)")
         f = np.bincount(self.dofs.T.ravel(), f_local.ravel(), minlength=self.ndofs)
         if not with_tangent:
             return f, None
-        return f, self._pattern.matrix(k_local)
+        return f, pattern.from_data(data)
 
     def _field_load(self):
         """f with residual contribution -B f: f_i = -int (b_r / mu0) dPhi_z,i/dR dV."""

@@ -55,20 +55,43 @@ def test_dot3d_passes_the_load_options_and_prints_every_load(monkeypatch, capsys
     assert seen["writing"]
 
 
-def test_dot3d_without_the_writing_runs_p_cr_alone(capsys):
-    """``--no-writing --no-indenter``: fabrication and the suction ramp only, on the coarsest
-    O-grid (16 x 3 x 1, SuperLU): P_cr and its fold are there, no field was ramped (neither at
-    dP = 0 nor under the assist), the table says so, and the command succeeds."""
+def test_dot3d_without_the_writing_runs_p_cr_alone(monkeypatch, capsys):
+    """``--no-writing --no-indenter``: fabrication and the suction ramp only: no field is
+    ramped (neither at dP = 0 nor under the assist) and the indenter is not pressed, P_cr and
+    its fold are reported, and the table says what was not computed. Fabrication and the
+    ramps are stand-ins that record their calls (the 3-D P_cr itself:
+    ``tests/test_solid3d_protocol.py``, ``tests/test_solid3d_loads.py``)."""
+    from types import SimpleNamespace
+    from dotfe.solid3d import characterize as ch
+    called = []
+
+    def ramp(name, result=None):
+        def run(*args, **kwargs):
+            called.append(name)
+            if result is None:
+                raise AssertionError(f"{name} ran")
+            return result
+        return run
+    suction = SimpleNamespace(critical_pressure=83.2e3, fold_pressure=85.0e3, landed=True,
+                              snapped=True, jumps=[(83.2e3, 4.5e-4, -4.9e-4)])
+    dot = SimpleNamespace(heights=lambda: (4.5e-4, 4.2e-4), model=SimpleNamespace(ndofs=1323),
+                          solver=SimpleNamespace(backend="superlu"), u_on=None)
+    monkeypatch.setattr(ch, "fabricate3d", ramp("fabrication", dot))
+    monkeypatch.setattr(ch, "critical_pressure", ramp("suction", suction))
+    monkeypatch.setattr(ch, "field_ramp", ramp("field"))
+    monkeypatch.setattr(ch, "blocking_force", ramp("indenter"))
     code = main(["dot3d", "--thickness-mm", "0.2", "--prestretch", "0.15", "--mesh-3d", "16",
                  "3", "1", "--solver", "superlu", "--no-writing", "--no-indenter", "--json"])
     out = json.loads(capsys.readouterr().out)
-    assert code == 0 and "writing" not in out["step_seconds"]
+    assert code == 0 and called == ["fabrication", "suction"]
+    assert "writing" not in out["step_seconds"]
     assert out["critical_field_mT"] is None and out["snapped"] is None
     assert out["critical_field_assisted_mT"] is None and out["assist_pressure_kPa"] is None
-    assert 0 < out["critical_pressure_kPa"] <= out["pressure_fold_kPa"]
-    from dotfe.solid3d.characterize import Characterization3D, table
-    text = table(Characterization3D(**out))
+    assert (out["critical_pressure_kPa"], out["pressure_fold_kPa"]) == (83.2, 85.0)
+    assert out["unknowns"] == 1323 and out["height_mid_mm"] == pytest.approx(0.45)
+    text = ch.table(ch.Characterization3D(**out))
     assert "critical field ON->OFF (dP=0)      not computed" in text
+    assert "83.20 kPa   (fold of the path 85.00 kPa)" in text
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -186,23 +186,6 @@ def test_coarse_assisted_critical_field_against_the_axisymmetric_fold(coarse_dot
     assert ramp.critical_field == pytest.approx(axisymmetric["B_c assisted"], rel=0.10)
 
 
-@pytest.mark.slow
-def test_half_and_full_models_carry_the_same_pressure_and_indenter():
-    """The half model is exact for suction and the centred indenter too: on 16 x 3 x 1 the
-    half and the full disk give the same P_cr to the bracket (two widths of 50 Pa: measured
-    83,218.75 against 83,250 Pa, one bisection step apart, where Newton at the singular point
-    decides a probe differently; the full disk has the sin mode of each n the half lacks, with
-    the same load) and the same blocking force (1e-6: the half model's doubled force and its
-    mirror-plane nodes' half shares of the face are right)."""
-    half = fabricate3d(DESIGN, Material(), Mesh3DSpec(16, 3, 1), "radial")
-    full = fabricate3d(DESIGN, Material(), Mesh3DSpec(16, 3, 1, half=False), "radial")
-    p = [critical_pressure(d, d.u_on, fold=False, keep_states=False).critical_pressure
-         for d in (half, full)]
-    assert p[1] == pytest.approx(p[0], abs=2 * 50.0)
-    f = [blocking_force(d, d.u_on).blocking_force for d in (half, full)]
-    assert f[1] == pytest.approx(f[0], rel=1e-6)
-
-
 # long, not slow: 38 s with PARDISO but 248 s with SuperLU, which is what CI has (no MKL)
 @pytest.mark.long
 def test_medium_blocking_force_against_the_axisymmetric_one(axisymmetric):

@@ -10,8 +10,10 @@ import numpy as np
 import pytest
 
 from dotfe.design import DotDesign, Material, MeshSpec
+from dotfe.solid3d.indenter import blocking_force
 from dotfe.solid3d.mesh import Mesh3DSpec
 from dotfe.solid3d.protocol import fabricate3d, mirror_state
+from dotfe.solid3d.suction import critical_pressure
 from dotfe.solid3d.writing import field_path, field_ramp
 
 DESIGN = DotDesign(thickness=0.2e-3, prestretch=0.15)
@@ -70,16 +72,26 @@ def test_ramp_and_arclength_find_the_same_first_limit_point(coarse_dot):
 
 @pytest.mark.slow
 def test_half_and_full_models_agree():
-    """The y = 0 mirror is a symmetry of the quadrant remanence and of a field tilted in the
-    x-z plane, so the half model is exact: on the coarse mesh both give the same fabricated
-    height (to the solver tolerance, 1e-5) and the same jumps of the field ramp at 1 deg tilt
-    (the same bisection steps, to 1 uT)."""
+    """The y = 0 mirror is a symmetry of the quadrant remanence, of a field tilted in the x-z
+    plane, of the chamber pressure and of the centred indenter, so the half model is exact.
+    On the coarse mesh both give the same fabricated height (to the solver tolerance, 1e-5),
+    the same jumps of the field ramp at 1 deg tilt (the same bisection steps, to 1 uT), the
+    same P_cr to the bracket (two widths of 50 Pa, where Newton at the singular point may
+    decide a probe differently; the full disk has the sin mode of each n the half lacks, with
+    the same load) and the same blocking force (1e-6: the half model's doubled force and its
+    mirror-plane nodes' half shares of the face are right). No field acts on P_cr and F, so
+    the remanence does not enter them and one pair of dots serves all four."""
     half = fabricate3d(DESIGN, Material(), COARSE, "quadrant")
     full = fabricate3d(DESIGN, Material(), Mesh3DSpec(16, 3, 1, half=False), "quadrant")
     assert full.heights()[0] == pytest.approx(half.heights()[0], rel=1e-5)
     b_half = field_ramp(half, half.u_on, 1.0, keep_states=False).jumps
     b_full = field_ramp(full, full.u_on, 1.0, keep_states=False).jumps
     assert [j[0] for j in b_full] == pytest.approx([j[0] for j in b_half], abs=1e-6)
+    p = [critical_pressure(d, d.u_on, fold=False, keep_states=False).critical_pressure
+         for d in (half, full)]
+    assert p[1] == pytest.approx(p[0], abs=2 * 50.0)
+    f = [blocking_force(d, d.u_on).blocking_force for d in (half, full)]
+    assert f[1] == pytest.approx(f[0], rel=1e-6)
 
 
 @pytest.mark.long
