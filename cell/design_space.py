@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from dotfe.design import (HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN,
-                          braille_constraints)
+                          VALIDATED_QUADRANT_DEPARTURE, braille_constraints, within_3d_validation)
 from dotfe.surface import SurfaceRangeError
 
 _SEARCH_POINTS = 181          # fractions of P_cr searched for the smallest assist
@@ -37,6 +37,10 @@ class DesignPoint:
     read_pressure_kPa: float = None      # smallest dP >= 0 for F >= 50 mN (None: none)
     wrinkled: bool = None                # an azimuthal mode unstable at fabrication (None: unchecked)
     critical_field_asymmetric_mT: float = None   # where writing goes asymmetric first (dP = 0)
+    # the quadrant remanence's n = 4 departure at the threshold (of t; None: not recorded) and
+    # whether it lies where the 3-D model confirmed the thresholds (``dotfe.design``)
+    quadrant_departure_over_thickness: float = None
+    within_3d_validation: bool = None
 
     @property
     def feasible(self):
@@ -89,6 +93,8 @@ def assess(surface, record, height_range_mm=HEIGHT_RANGE_MM, threshold="effectiv
         return point
     point.wrinkled = record.get("wrinkled")
     point.critical_field_asymmetric_mT = record.get("critical_field_asymmetric_mT")
+    point.quadrant_departure_over_thickness = record.get("quadrant_departure_over_thickness")
+    point.within_3d_validation = within_3d_validation(point.quadrant_departure_over_thickness)
     dot = surface.dot(point.thickness_mm, point.prestretch, point.diameter_mm)
     b_max = MAX_CRITICAL_FIELD_MT * 1e-3
     point.height_top_mm = round(dot.height * 1e3, 4)
@@ -203,7 +209,21 @@ def design_report(space):
         if asym:
             lines.append(f"  write asymmetrically before the axisymmetric snap: {len(asym)} "
                          "(the B_c above is then an upper bound)")
+        lines += _validation_lines(done)
         failed = [p for p in pts if p.status == "failed"]
         if failed:
             lines.append(f"  FE failed or not bistable: {len(failed)} (see surface info)")
     return "\n".join(lines)
+
+
+def _validation_lines(done):
+    """The designs whose thresholds the 3-D model has not confirmed (``dotfe.design``)."""
+    beyond = [p for p in done if p.within_3d_validation is False]
+    if not beyond:
+        return []
+    usable = [p for p in beyond if p.feasible or p.feasible_with_assist]
+    names = ", ".join(f"({p.thickness_mm:g}, {p.prestretch:g})" for p in usable) or "none"
+    return [f"  beyond the 3-D model's check (quadrant n = 4 departure over "
+            f"{VALIDATED_QUADRANT_DEPARTURE:g} t at the threshold): {len(beyond)}; their B_c is "
+            "an upper bound only (the 3-D dot's lay 39 % below it at 1.5 t), so a half-select "
+            f"margin on it is not known; feasible among them: {names}"]

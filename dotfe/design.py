@@ -52,6 +52,24 @@ def braille_constraints(height_top_mm, critical_field_mT, blocking_force_mN,
 # remanence of this fraction of B^r (DESIGN.md, "Axisymmetric reduction").
 QUADRANT_TO_RADIAL = 2.0 * math.sqrt(2.0) / math.pi
 
+# What the radial equivalent leaves out is measured by the quadrant pattern's n = 4 departure
+# from the axisymmetric state at 0.99 of the effective B_c (``dotfe.quadrant``, stored per
+# design in the surface, of t). The 3-D model of the paper's protocol (quadrants, field tilted
+# 1 degree, 48 x 10 x 6 cells; README, issue 16) put B_c ON -> OFF at dP = 0 below the
+# effective threshold by 3.1 % at a departure of 0.096 t (t = 0.2 mm, lambda = 0.15), 4.8 % at
+# 0.148 t (0.175, 0.15), 9.4 % at 0.300 t (0.15, 0.175) and 39 % at 1.455 t (0.1, 0.15). Up to
+# this departure the effective thresholds are the 3-D ones within 10 % (upper bounds); past it
+# nothing here has checked them, and at 1.5 t they lay far above the dot's.
+VALIDATED_QUADRANT_DEPARTURE = 0.30
+
+
+def within_3d_validation(quadrant_departure_over_thickness):
+    """Whether a design's quadrant departure (of t) lies in the range the 3-D model confirmed
+    (``VALIDATED_QUADRANT_DEPARTURE``); None where it is not known."""
+    if quadrant_departure_over_thickness is None:
+        return None
+    return quadrant_departure_over_thickness <= VALIDATED_QUADRANT_DEPARTURE
+
 
 @dataclass(frozen=True)
 class DotDesign:

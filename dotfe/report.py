@@ -2,7 +2,8 @@
 the JSON summary with units in its keys, and a PNG of the curves (matplotlib, imported lazily)."""
 from pathlib import Path
 
-from dotfe.design import HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN
+from dotfe.design import (HEIGHT_RANGE_MM, MAX_CRITICAL_FIELD_MT, MIN_BLOCKING_FORCE_MN,
+                          VALIDATED_QUADRANT_DEPARTURE, within_3d_validation)
 from dotfe.stability import CREASE_STRETCH
 
 
@@ -105,14 +106,17 @@ def _behind_face(r, path, mode):
 
 
 def _quadrant_lines(r):
-    """The quadrant remanence's n = 4 departure at the threshold (``dotfe.quadrant``)."""
+    """The quadrant remanence's n = 4 departure at the threshold (``dotfe.quadrant``), and
+    whether it lies where the 3-D model confirmed the thresholds (``dotfe.design``)."""
     x = r.quadrant_departure_over_thickness
     if x is None:
         return []
+    verdict = ("inside the range the 3-D model confirmed" if within_3d_validation(x) else
+               "PAST the range the 3-D model confirmed: B_c is an upper bound only")
     return [f"  quadrant remanence: n = 4 departure at 0.99 B_c {x:.3f} t (first order; the "
-            "axisymmetric model carries the radial equivalent, which leaves it out. In 3-D the "
-            "quadrants cost B_c 0.8-0.9 % where it is 0.10 t (t = 0.2 mm), 1.7 % at 0.15 t "
-            "(t = 0.175 mm) and 36-37 % at 1.5 t (t = 0.1 mm))"]
+            "axisymmetric model carries the radial equivalent, which leaves it out), "
+            f"{verdict} (up to {VALIDATED_QUADRANT_DEPARTURE:g} t: the 3-D B_c lay 3.1-9.4 % "
+            "below the effective one there, 39 % below at 1.5 t)"]
 
 
 _PATH_UNITS = {"writing": ("writing ON->OFF", "mT"), "suction": ("suction", "kPa"),

@@ -127,3 +127,49 @@ def test_a_wrinkled_design_is_excluded(small_surface):
     assert not wrinkled.feasible and not wrinkled.feasible_with_assist
     assert "smooth shell (it wrinkles)" in wrinkled.binding()
     assert "smooth shell (it wrinkles)" not in smooth.binding()
+
+
+def test_designs_past_the_3d_check_are_named_not_dropped(small_surface):
+    """The 3-D model confirmed the effective B_c within 10 % up to a quadrant departure of
+    0.30 t (``dotfe.design``). A design past it keeps its verdict (its B_c is an upper bound,
+    so meeting B_c <= 500 mT still holds) and is marked; one with the departure unrecorded is
+    unknown, not marked; the report counts the marked ones and names the feasible."""
+    from cell.design_space import assess, design_report
+    rec = dict(small_surface.record(0.2, 0.175))
+    inside = assess(small_surface, {**rec, "quadrant_departure_over_thickness": 0.30})
+    beyond = assess(small_surface, {**rec, "quadrant_departure_over_thickness": 0.31})
+    unknown = assess(small_surface, {k: v for k, v in rec.items()
+                                     if k != "quadrant_departure_over_thickness"})
+    assert (inside.within_3d_validation, beyond.within_3d_validation,
+            unknown.within_3d_validation) == (True, False, None)
+    assert beyond.feasible_with_assist == inside.feasible_with_assist
+    space = design_space(small_surface)
+    space.points = [beyond, unknown]
+    text = design_report(space)
+    assert "0.3 t at the threshold): 1;" in text
+    assert text.endswith("(0.2, 0.175)") == beyond.feasible_with_assist
+
+
+def test_the_shipped_surface_marks_the_thin_plates_the_3d_model_disowns():
+    """On the shipped file the 3-D model's four designs fall where its numbers put them:
+    (0.1, 0.15), 1.45 t (3-D B_c 39 % below the onset) past the check, (0.175, 0.15) and
+    (0.15, 0.175) inside it."""
+    from dotfe.surface import ResponseSurface
+    space = design_space(ResponseSurface.load())
+    assert space.at(0.1, 0.15).within_3d_validation is False
+    assert space.at(0.175, 0.15).within_3d_validation is True
+    assert space.at(0.15, 0.175).within_3d_validation is True
+
+
+@pytest.mark.parametrize("departure, verdict", [(0.148, "inside the range"), (0.30, "inside"),
+                                                (1.455, "PAST the range"), (None, None)])
+def test_dot_report_says_whether_the_3d_model_confirmed_the_design(departure, verdict):
+    """``braille-sim dot`` prints the departure with its verdict against the same limit the
+    design map applies; no departure computed, no line."""
+    from dotfe.characterize import Characterization
+    from dotfe.report import dot_report
+    r = Characterization(0.175, 0.15, 1.45, 6, 29)
+    r.azimuthal_modes, r.azimuthal_frequency_on_Hz, r.wrinkled = 2, [8e3, 1e4], False
+    r.quadrant_departure_over_thickness = departure
+    lines = [x for x in dot_report(r).splitlines() if "quadrant remanence" in x]
+    assert (lines[0].split("), ")[1].startswith(verdict) if verdict else lines == [])
