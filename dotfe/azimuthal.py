@@ -36,7 +36,8 @@ from skfem import Basis, BilinearForm, ElementTriP2, ElementVector, FacetBasis
 
 from dotfe import kinematics as kin
 from dotfe.assembly import CsrPattern, quadratic_element_matrices
-from dotfe.linear import BandLayout
+from dotfe.linear import (BandLayout, band_negative_eigenvalues, band_positive_definite,
+                          combine_in_powers, subtract_linear)
 from dotfe.material import stress_and_tangent
 from dotfe.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.mesh import INTORDER
@@ -132,6 +133,7 @@ class FourierModes:
         self._facet_in_pattern = None       # where the bottom face's entries sit in K_n's
         self._per_n = None                  # B' = B_1 - B_0, the part of B_n proportional to n
         self._last_reduced = (None, {})     # the last state's K_n, by (n, pressure)
+        self._last_bands = (None, {})       # the last state's P, Q, S, H^0, H^1 as bands
 
     def _state(self, u0):
         """The axisymmetric F0 at the quadrature points and its two tangents (those of the last
@@ -376,21 +378,55 @@ class FourierModes:
         is > 0 (M_n is positive definite: Sylvester's inertia): one banded Cholesky, no
         eigen-solve. Where it is not, the omega^2 below zero may lie far below the one
         ``lowest_eigenvalue`` finds."""
-        return self._on_band(u0, n, pressure, extra, BandLayout.positive_definite)
+        return self._on_band(u0, n, pressure, extra, BandLayout.positive_definite,
+                             band_positive_definite)
 
     def stiffness_negative_eigenvalues(self, u0, n, pressure=0.0, extra=None):
         """How many omega^2 of mode n are negative at u0 (K_n plus ``extra``: the inertia of
         its banded LDL^T, ``linear``); None where a pivot vanishes. A mode of the concave face
         far below zero counts as one: a shell mode going unstable past it adds one more."""
-        return self._on_band(u0, n, pressure, extra, BandLayout.negative_eigenvalues)
+        return self._on_band(u0, n, pressure, extra, BandLayout.negative_eigenvalues,
+                             band_negative_eigenvalues)
 
-    def _on_band(self, u0, n, pressure, extra, test):
-        """test(layout, K) of mode n's free-dof K_n (plus ``extra``) at u0."""
+    def _on_band(self, u0, n, pressure, extra, test, band_test):
+        """test(layout, K) of mode n's free-dof K_n (plus ``extra``) at u0, or for n >= 2
+        band_test(ab) of its band, combined from the state's parts (``_band``)."""
         if n == 1:              # the axis condition a = -b is a change of variables
             return test(self._band_layout(n), self._reduced_stiffness(u0, n, pressure, extra))
-        Kn = self.stiffness(u0, n, pressure)
-        # n >= 2 holds dofs only: the band layout skips them, no free-dof slicing
-        return test(self._band_layout(n, full=True), Kn if extra is None else Kn + extra)
+        return band_test(self._band(u0, n, pressure, extra))
+
+    def _band(self, u0, n, pressure=0.0, extra=None):
+        """The band (upper storage) of K_n - dP H_n (plus ``extra``) on mode n >= 2's free dofs:
+        P + n Q + n^2 S and H^0 + n H^1 scattered once per state (``_bands_in_powers_of_n``)
+        and combined per n, entry by entry as ``stiffness`` combines their data, so the band
+        is the one its csr would scatter into, to the last bit (a fifth of the time)."""
+        layout = self._band_layout(2, full=True)      # n >= 2 hold the same dofs
+        P, Q, S, H0, H1 = self._bands_in_powers_of_n(u0, layout, with_pressure=bool(pressure))
+        ab = combine_in_powers(np.empty_like(P, order="F"), P, Q, S, float(n))
+        if pressure:
+            subtract_linear(ab, float(pressure), H0, H1, float(n))
+        if extra is not None:
+            layout.add_upper(ab, extra.tocsr())
+        return ab
+
+    def _bands_in_powers_of_n(self, u0, layout, with_pressure):
+        """(P, Q, S, H^0, H^1) of ``_in_powers_of_n`` and ``_volume_hessian_in_powers_of_n``
+        as bands of ``layout`` (H^0, H^1 only ``with_pressure``, else None); those of the last
+        state kept."""
+        key = u0.tobytes()
+        state, bands = self._last_bands
+        if state != key:
+            bands = {}
+            self._last_bands = (key, bands)
+
+        def band(data):
+            return layout.upper_band(self._pattern.from_data(data))[0]
+        if "P" not in bands:
+            bands.update(zip("PQS", map(band, self._in_powers_of_n(u0))))
+        if with_pressure and "H0" not in bands:
+            H0, H1 = self._volume_hessian_in_powers_of_n(u0, embedded=True)
+            bands.update(H0=band(H0), H1=band(H1))
+        return bands["P"], bands["Q"], bands["S"], bands.get("H0"), bands.get("H1")
 
     def _reduced_stiffness(self, u0, n, pressure, extra):
         """K_n (plus ``extra``) on the free dofs, symmetrized; those of the last state are kept

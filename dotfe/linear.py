@@ -66,6 +66,19 @@ class BandLayout:
         count = _negative_pivots(ab, self.half_width)
         return None if count < 0 else int(count)
 
+    def add_upper(self, ab, K):
+        """Add the free-dof entries of csr K into the band ab (this layout's half-width, upper
+        storage), which must hold them all; K may have no border entries."""
+        w, nb = self.half_width, self.n_band
+        none = np.zeros((nb, 0))
+        if len(self.border):
+            raise ValueError("adding into the band of a layout with border dofs is not implemented")
+        widest = _scatter(K.indptr, K.indices, K.data, self.position, nb, w, False, ab, none,
+                          np.zeros((0, 0)))
+        if widest > w:
+            raise ValueError(f"entries {widest} off the diagonal: outside the band ({w})")
+        return ab
+
     def upper_band(self, K):
         """The free-dof block of csr K: its band in LAPACK's upper storage (``pbtrf``'s) and
         its border blocks K_be, K_ee. The half-width is the last matrix's, checked by the
@@ -80,6 +93,40 @@ class BandLayout:
             if widest == w:
                 return ab, K_be, K_ee
             self.half_width = widest
+
+
+def band_positive_definite(ab):
+    """Whether the symmetric band matrix in LAPACK's upper storage ab is positive definite (its
+    Cholesky, ``pbtrf``, in place)."""
+    _, info = lapack.dpbtrf(ab, overwrite_ab=1)
+    return info == 0
+
+
+def band_negative_eigenvalues(ab):
+    """How many eigenvalues of the symmetric band matrix in upper storage ab are negative (the
+    pivots of its LDL^T, in place); None where a pivot vanishes."""
+    count = _negative_pivots(ab, ab.shape[0] - 1)
+    return None if count < 0 else int(count)
+
+
+@numba.njit(cache=True)
+def combine_in_powers(out, p, q, r, x):
+    """out = (p + x q) + x^2 r entrywise (arrays of out's shape), in numpy's order for that
+    expression: the same values to the last bit, in one pass instead of four."""
+    xx = x * x
+    for j in range(out.shape[1]):
+        for i in range(out.shape[0]):
+            out[i, j] = (p[i, j] + x * q[i, j]) + xx * r[i, j]
+    return out
+
+
+@numba.njit(cache=True)
+def subtract_linear(out, c, a, b, x):
+    """out -= c (a + x b) entrywise, in numpy's order for that expression."""
+    for j in range(out.shape[1]):
+        for i in range(out.shape[0]):
+            out[i, j] = out[i, j] - c * (a[i, j] + x * b[i, j])
+    return out
 
 
 @numba.njit(cache=True)

@@ -148,6 +148,25 @@ def test_writing_path_goes_asymmetric_where_the_mode_crosses_zero(default_dot):
     assert fm.lowest_eigenvalue(before.u, 1) > 0 > fm.lowest_eigenvalue(after.u, 1)
 
 
+def test_the_band_combined_per_n_is_the_scattered_k_n_to_the_last_bit(default_dot):
+    """The sign and inertia tests of n >= 2 combine P + n Q + n^2 S - dP (H^0 + n H^1) (plus
+    the indenter's contact) on bands scattered once per state (``FourierModes._band``): the
+    band equals, entry for entry and bit for bit, the one K_n's csr scatters into, so every
+    test gives the answer it gave before; a state change is seen (the cache is keyed by it)."""
+    from dotfe.asymmetric import contact_stiffness
+    from dotfe.reading import _Indenter, blocking_force
+    fm = FourierModes(default_dot.model)
+    ind = blocking_force(default_dot, default_dot.u_on)
+    indenter, n_shell = _Indenter(default_dot, 0.0), default_dot.model.ndofs
+    for U in (ind.path[0].u, ind.path[len(ind.path) // 2].u):
+        u, extra = U[:n_shell], contact_stiffness(fm, indenter, U)
+        for n, pressure, contact in ((2, 0.0, None), (3, -20e3, None), (8, 5e3, extra)):
+            Kn = fm.stiffness(u, n, pressure)
+            Kn = Kn if contact is None else Kn + contact
+            layout = fm._band_layout(2, full=True)
+            assert np.array_equal(fm._band(u, n, pressure, contact), layout.upper_band(Kn)[0])
+
+
 def test_contact_in_a_mode_is_half_the_axisymmetric_contact(default_dot):
     """The indenter's contact stiffness of mode n >= 1 is the ring average of the axisymmetric
     one: twice it equals the shell block of the axisymmetric contact tangent (round-off)."""
