@@ -75,7 +75,7 @@ class BottomFace:
         self.w = 2 * np.pi * fb.dx
         self.dofs = fb.element_dofs
         self._Phi_t = np.ascontiguousarray(self.Phi.transpose(2, 3, 0, 1))   # (e, q, a, i)
-        self._pattern = CsrPattern(self.dofs, fb.N)
+        self.pattern = CsrPattern(self.dofs, fb.N)
 
     def volume(self, u):
         """V(u) = int 2 pi r z dr/dS dS: the volume between the bottom face and z = 0."""
@@ -99,7 +99,7 @@ class BottomFace:
         nb = self._Phi_t.shape[3]
         He = quadratic_element_matrices(self._Phi_t, np.ascontiguousarray(M.transpose(2, 3, 0, 1)),
                                         self.w, np.zeros((len(self.w), nb, nb)))
-        return g, self._pattern.matrix(He)
+        return g, self.pattern.matrix(He)
 
 
 class DotModel:
@@ -120,6 +120,7 @@ class DotModel:
         self.K = material.bulk_modulus
         self.field_load = self._field_load()
         self.bottom = BottomFace(plate.bottom)
+        self._bottom_in_pattern = None      # where the bottom face's entries sit in K's data
         self.band_order = self._band_order()
 
     @property
@@ -191,5 +192,15 @@ class DotModel:
             g, H = self.pressure_load(u, with_tangent)
             r = r - pressure * g
             if with_tangent:
-                K = K - pressure * H
+                K = self._minus_pressure(K, pressure, H)
         return r, K, g
+
+    def _minus_pressure(self, K, pressure, H):
+        """K - pressure H for the fresh tangent K and the bottom face's H, whose entries K
+        stores: subtracted in place where they sit, and K's zeros dropped, as scipy's
+        difference of the two does (the same matrix to the last bit, without a new pattern)."""
+        if self._bottom_in_pattern is None:
+            self._bottom_in_pattern = self._pattern.embedding(self.bottom.pattern)
+        K.data[self._bottom_in_pattern] -= pressure * H.data
+        K.eliminate_zeros()
+        return K
