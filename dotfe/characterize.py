@@ -21,7 +21,7 @@ from dotfe.fabrication import fabricate
 from dotfe.forked import run_tasks
 from dotfe.loading import critical_load, pressurize
 from dotfe.quadrant import largest_axial, quadrant_response
-from dotfe.reading import blocking_force
+from dotfe.reading import blocking_force, indentation_tracer
 from dotfe.retry import (CAREFUL_FABRICATION, CAREFUL_INDENTATION, CAREFUL_TRACE, StepFailed,
                          run_step)
 from dotfe.stability import min_pole_stretch
@@ -181,12 +181,17 @@ def characterize(design=DotDesign(), material=Material(), mesh=MeshSpec(),
         modes = tuple(range(1, azimuthal_modes + 1))
         fm = FourierModes(fab.model) if modes else None
         res.azimuthal_modes = len(modes)
-        steps = [_reading, _pressure, _field] + ([_on_state] if modes else [])   # longest first
-        parts = _in_parts(res, progress, workers, [
-            functools.partial(step, fab, fm, modes) for step in steps])
+        # longest first; the reading path's check is a step of its own, which the other
+        # worker can take while the first is still tracing
+        steps = [_reading, _pressure, _field] + ([_on_state] if modes else [])
+        parts = _in_parts(res, progress, workers,
+                          [functools.partial(step, fab, fm, modes) for step in steps],
+                          {0: functools.partial(_reading_check, fab, fm, modes)} if modes else {})
         for step in (_pressure, _field, _reading, _on_state):          # the record's order
             if step in steps:
                 _merge(res, parts[steps.index(step)])
+            if step is _reading and modes:
+                _merge(res, parts[len(steps)])
         res.critical_field_off_to_on_mT = res.critical_field_mT
         levels = sorted(set(float(p) for p in pressures_kPa))
         if sweep_levels and res.critical_pressure_kPa:
@@ -219,14 +224,25 @@ def _blank(res):
                             res.elements_through_thickness, res.elements_along_radius)
 
 
-def _in_parts(res, progress, workers, steps):
-    """Run each step(part, run) on a blank part of ``res``, on ``workers`` processes; returns
-    the parts in the order of ``steps``."""
-    def task(step):
+def _in_parts(res, progress, workers, steps, then=None):
+    """Run each step(part, run) on a blank part of ``res``, on ``workers`` processes, and for
+    each index k of ``then`` then[k](carry, part, run) on another blank part, carry being what
+    step k returned; returns the parts in the order of ``steps``, then of ``then``'s keys."""
+    then = then or {}
+
+    def task(step, carries):
         part = _blank(res)
-        step(part, _Run(part, progress))
+        carry = step(part, _Run(part, progress))
+        return (part, carry) if carries else part
+
+    def follow(after, done):
+        part = _blank(res)
+        after(done[1], part, _Run(part, progress))
         return part
-    return run_tasks([functools.partial(task, step) for step in steps], workers)
+    results = run_tasks([functools.partial(task, step, k in then) for k, step in enumerate(steps)],
+                        workers, {k: functools.partial(follow, after) for k, after in then.items()})
+    parts = [r[0] if k in then else r for k, r in enumerate(results[:len(steps)])]
+    return parts + results[len(steps):]
 
 
 def _merge(res, part):
@@ -301,12 +317,24 @@ def _quadrant_departure(fab, fm, snap, res):
 
 
 def _reading(fab, fm, modes, res, run):
+    """The blocking force at dP = 0; returns its result without its tracer (which does not
+    pickle) and the tracer's options, for ``_reading_check``, or None."""
     ind = run("blocking_force", blocking_force, fab, fab.u_on, careful=CAREFUL_INDENTATION)
-    if ind is not None:
-        res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
-        res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
-        res.indentation_travel_mm = _mm(ind.travel)
-        res.indentation_force_mN = [round(float(f) * 1e3, 4) for f in ind.force]
+    if ind is None:
+        return None
+    res.blocking_force_mN = round(ind.blocking_force * 1e3, 4)
+    res.folds += [dict(step="indentation", load=f.load, kind=f.kind) for f in ind.folds]
+    res.indentation_travel_mm = _mm(ind.travel)
+    res.indentation_force_mN = [round(float(f) * 1e3, 4) for f in ind.force]
+    return dataclasses.replace(ind, tracer=None), ind.tracer.opts
+
+
+def _reading_check(fab, fm, modes, traced, res, run):
+    """The Fourier check of ``_reading``'s path, on the tracer it was traced with (rebuilt:
+    it holds no state of the path, so the check is the one in the tracing process)."""
+    if traced is not None:
+        ind, opts = traced
+        ind.tracer = indentation_tracer(fab, 0.0, opts)
         _check(run, fab, fm, modes, res, "reading", ind, 0.0)
 
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from dotfe.continuation import NewtonOptions, Problem, TraceOptions, newton
+from dotfe.continuation import NewtonOptions, Problem, TraceOptions, Tracer, newton
 from dotfe.indenter_shape import (CONTACT_RAMP_RATIO, INDENTER_DIAMETER_RATIO,
                                    RIM_WIDTH_RATIO, SNAP_FORCE_DROP, smooth_rim)
 from dotfe.loading import trace_snap, _tangent
@@ -107,9 +107,9 @@ class _Indenter:
         return R, K, dR
 
 
-def blocking_force(fab, u_start, pressure=0.0, opts=None):
-    """Press the ON state ``u_start`` (equilibrated at ``pressure``) until it snaps; ``opts``
-    (TraceOptions) for the continuation."""
+def indentation_problem(fab, pressure=0.0):
+    """The shell and the rigid indenter at chamber pressure ``pressure``: (``_Indenter``, its
+    ``Problem``), the force the path's load."""
     ind = _Indenter(fab, pressure)
     t, E = fab.design.thickness, fab.material.youngs_modulus
     base = fab.clamped_problem(ind.shell)
@@ -117,6 +117,20 @@ def blocking_force(fab, u_start, pressure=0.0, opts=None):
     problem = Problem(ind.tangent, ind.n + 1, base.fixed, base.fixed0, None,
                       u_scale=t, lam_scale=E * t ** 2, force_scale=E * t ** 2,
                       band_order=fab.model.band_order)
+    return ind, problem
+
+
+def indentation_tracer(fab, pressure=0.0, opts=None):
+    """The ``Tracer`` a ``blocking_force`` path was traced with (it holds no state of the
+    path): states between its points, in a process that has the path but not its tracer."""
+    return Tracer(indentation_problem(fab, pressure)[1], opts or READING_TRACE)
+
+
+def blocking_force(fab, u_start, pressure=0.0, opts=None):
+    """Press the ON state ``u_start`` (equilibrated at ``pressure``) until it snaps; ``opts``
+    (TraceOptions) for the continuation."""
+    ind, problem = indentation_problem(fab, pressure)
+    t, E = fab.design.thickness, fab.material.youngs_modulus
     # first touch: a small force on the pole, equilibrated (the indenter needs a contact)
     z_top = ind.gaps(np.append(u_start, 0.0))
     touch = 1e-4 * E * t ** 2

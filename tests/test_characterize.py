@@ -50,3 +50,14 @@ def test_two_workers_give_the_one_worker_result():
         assert r.pop("seconds") and r.pop("wall_seconds") > 0
     assert runs[0] == runs[1]
     assert runs[0]["field_sweep_pressure_kPa"] == [10.0] and runs[0]["asymmetric_onsets"]
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_follow_up_gets_its_tasks_result_and_comes_after_the_tasks(workers):
+    """``forked.run_tasks``' follow-ups (the reading path's check after its trace): each gets
+    its own task's result, and the results come in the order of the tasks, then of the
+    follow-ups' keys, however the workers took them."""
+    from dotfe.forked import run_tasks
+    tasks = [lambda: 10, lambda: 20, lambda: 30]
+    out = run_tasks(tasks, workers, {2: lambda r: r + 3, 0: lambda r: r + 1})
+    assert out == [10, 20, 30, 33, 11]

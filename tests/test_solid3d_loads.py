@@ -231,6 +231,26 @@ def test_production_critical_pressure_within_2_percent(production_dot, axisymmet
     assert ps.fold_pressure == pytest.approx(axisymmetric["P_cr"], rel=0.02)
 
 
+@pytest.mark.long
+def test_six_cells_through_t_critical_pressure_is_the_fourier_onset():
+    """Issue 16's validation of P_cr, on 6 quadratic cells through t (48 x 10 x 6, 50,895
+    unknowns, as the axisymmetric production mesh's 6 elements; the 3-cell mesh's face mode
+    above is gone): the 3-D suction path's first loss of stability within 2 % of the
+    axisymmetric model's effective P_cr (its Fourier onset, n = 1, 65.27 kPa), and the two
+    folds (stability unchecked) within 3 %. Measured 2026-12-20: 64.31 kPa, snapping into
+    the dimple (-1.5 %); the folds 70.56 against 72.68 kPa (-2.9 %; through t the
+    axisymmetric fold itself moves 75.3, 72.7, 71.5, 70.2 kPa on 4, 6, 8, 12 elements).
+    About 35 min with PARDISO on one core (fabrication 13, the suction ramp 20)."""
+    from dotfe.characterize import characterize
+    axi = characterize(DESIGN, Material(), MeshSpec(), azimuthal_modes=8)
+    dot = fabricate3d(DESIGN, Material(), Mesh3DSpec(48, 10, 6), "quadrant")
+    ps = critical_pressure(dot, dot.u_on, keep_states=False)
+    assert ps.critical_pressure == pytest.approx(axi.critical_pressure_asymmetric_kPa * 1e3,
+                                                 rel=0.02)
+    assert ps.snapped
+    assert ps.fold_pressure == pytest.approx(axi.critical_pressure_kPa * 1e3, rel=0.03)
+
+
 def test_blocking_force_does_not_depend_on_the_penalty(coarse_dot, monkeypatch):
     """The contact penalty (1e3 E / t per area) is stiff enough: ten times stiffer changes F
     by less than 0.1 % (measured 0.015 %) on the coarse mesh, so the penetration it allows is
