@@ -60,6 +60,10 @@ def _install_counters():
         _counting(linear.Factorized, "__init__", "factorizations")
     except ImportError:
         pass
+    from dotfe import azimuthal             # the Fourier checks' band tests of a combined K_n
+    for name in ("band_positive_definite", "band_negative_eigenvalues"):
+        if hasattr(azimuthal, name):
+            _counting(azimuthal, name, "factorizations")
 
 
 ROWS = []
