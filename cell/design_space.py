@@ -223,7 +223,10 @@ def _validation_lines(done):
         return []
     usable = [p for p in beyond if p.feasible or p.feasible_with_assist]
     names = ", ".join(f"({p.thickness_mm:g}, {p.prestretch:g})" for p in usable) or "none"
+    # under the assist the threshold field, and with it the departure, is lower: at (0.1, 0.15)
+    # the 3-D B_c at -0.45 P_cr lay 8.5 % below the onset (README, issue 16)
     return [f"  beyond the 3-D model's check (quadrant n = 4 departure over "
-            f"{VALIDATED_QUADRANT_DEPARTURE:g} t at the threshold): {len(beyond)}; their B_c is "
-            "an upper bound only (the 3-D dot's lay 39 % below it at 1.5 t), so a half-select "
-            f"margin on it is not known; feasible among them: {names}"]
+            f"{VALIDATED_QUADRANT_DEPARTURE:g} t at the dP = 0 threshold): {len(beyond)}; their "
+            "B_c at dP = 0 is an upper bound only (the 3-D dot's lay 39 % below it at 1.5 t), so "
+            "a half-select margin on it is not known (under the assist the 3-D B_c lay within "
+            f"10 % of the effective one at all four designs); feasible among them: {names}"]

@@ -59,7 +59,9 @@ QUADRANT_TO_RADIAL = 2.0 * math.sqrt(2.0) / math.pi
 # effective threshold by 3.1 % at a departure of 0.096 t (t = 0.2 mm, lambda = 0.15), 4.8 % at
 # 0.148 t (0.175, 0.15), 9.4 % at 0.300 t (0.15, 0.175) and 39 % at 1.455 t (0.1, 0.15). Up to
 # this departure the effective thresholds are the 3-D ones within 10 % (upper bounds); past it
-# nothing here has checked them, and at 1.5 t they lay far above the dot's.
+# nothing here has checked them at dP = 0, and at 1.5 t they lay far above the dot's. Under the
+# assist (dP = -0.45 P_cr) the threshold field is lower and so is the departure: there the 3-D
+# B_c lay 3.4-8.5 % below the effective one at all four designs, (0.1, 0.15) included.
 VALIDATED_QUADRANT_DEPARTURE = 0.30
 
 

@@ -22,7 +22,9 @@ Measured (2-core x86_64 VM, PARDISO, 2026-12-19; 3-D vs the first Fourier onset 
 609.7 vs 612.5 (n = 2; the 3-D relaxation stops short of the dimple); (0.1, 0.15) 279.7 mT
 (short of the dimple) where the Fourier check finds no onset before the 506.3 mT fold. On
 48 x 10 x 6 (``--mesh-3d 48 10 6 --no-pressure --no-indenter``, 2026-12-20): 551.9, 533.4,
-554.7 (short of the dimple) and 268.7 mT (into the dimple), 3.1-9.4 % below the onsets.
+554.7 (short of the dimple) and 268.7 mT (into the dimple), 3.1-9.4 % below the onsets. Under
+the assist on 48 x 10 x 6 (2026-12-22): 273.4, 265.3 (both into the dimple), 206.9 and 39.7 mT
+(short of it) at -28.04, -32.70, -26.90 and -11.53 kPa, 3.9, 3.4, 5.7 and 8.5 % below the onsets.
 """
 import argparse
 import dataclasses

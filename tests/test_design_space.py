@@ -146,7 +146,7 @@ def test_designs_past_the_3d_check_are_named_not_dropped(small_surface):
     space = design_space(small_surface)
     space.points = [beyond, unknown]
     text = design_report(space)
-    assert "0.3 t at the threshold): 1;" in text
+    assert "0.3 t at the dP = 0 threshold): 1;" in text
     assert text.endswith("(0.2, 0.175)") == beyond.feasible_with_assist
 
 
