@@ -223,8 +223,8 @@ def _validation_lines(done):
         return []
     usable = [p for p in beyond if p.feasible or p.feasible_with_assist]
     names = ", ".join(f"({p.thickness_mm:g}, {p.prestretch:g})" for p in usable) or "none"
-    # under the assist the threshold field, and with it the departure, is lower: at (0.1, 0.15)
-    # the 3-D B_c at -0.45 P_cr lay 8.5 % below the onset (README, issue 16)
+    # the flag judges the dP = 0 threshold; why the assisted ones held is told where the limit
+    # is set (``dotfe.design.VALIDATED_QUADRANT_DEPARTURE``)
     return [f"  beyond the 3-D model's check (quadrant n = 4 departure over "
             f"{VALIDATED_QUADRANT_DEPARTURE:g} t at the dP = 0 threshold): {len(beyond)}; their "
             "B_c at dP = 0 is an upper bound only (the 3-D dot's lay 39 % below it at 1.5 t), so "
