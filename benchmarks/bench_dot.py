@@ -48,8 +48,25 @@ def _counting(owner, name, key, when=None):
     setattr(owner, name, wrapped)
 
 
+def _counting_chord(owner, name):
+    """A chord check (``continuation``) is an iteration where it ends the solve; where it
+    does not, Newton's iteration from the same state follows and is the one counted."""
+    original = getattr(owner, name)
+
+    def wrapped(*args, **kwargs):
+        before = COUNTS["iterations"]
+        out = original(*args, **kwargs)
+        COUNTS["iterations"] = before + (out is not None)
+        COUNTS["chord checks"] += 1
+        COUNTS["chord"] += out is not None
+        return out
+    setattr(owner, name, wrapped)
+
+
 def _install_counters():
     _counting(continuation, "_converged", "iterations")        # called once per iteration
+    if hasattr(continuation, "_chord_check"):                   # and once per chord check
+        _counting_chord(continuation, "_chord_check")
     _counting(DotModel, "internal", "assemblies",
               when=lambda self, u, with_tangent=True: with_tangent)
     _counting(spla, "eigsh", "eigen-solves")
@@ -74,17 +91,22 @@ def step(label):
     COUNTS.clear()
     t0 = time.process_time()
     yield
-    ROWS.append((label, time.process_time() - t0, COUNTS["iterations"], COUNTS["assemblies"],
-                 COUNTS["factorizations"], COUNTS["eigen-solves"]))
+    ROWS.append((label, time.process_time() - t0, COUNTS["iterations"], COUNTS["chord"],
+                 COUNTS["chord checks"], COUNTS["assemblies"], COUNTS["factorizations"],
+                 COUNTS["eigen-solves"]))
 
 
 def _table():
-    print(f"  {'step':<34} {'cpu s':>7} {'Newton':>7} {'assemb':>7} {'factor':>7} {'eigsh':>6}")
-    for label, dt, its, asm, fac, eig in ROWS:
-        print(f"  {label:<34} {dt:7.2f} {its:7d} {asm:7d} {fac:7d} {eig:6d}")
-    total = [sum(r[k] for r in ROWS) for k in range(1, 6)]
-    print(f"  {'total':<34} {total[0]:7.2f} {total[1]:7d} {total[2]:7d} {total[3]:7d} "
-          f"{total[4]:6d}")
+    """Newton: iterations, of which chord: ended on the last factorization by a chord check
+    (of the checks tried); assemb: tangent assemblies; factor: factorizations."""
+    print(f"  {'step':<34} {'cpu s':>7} {'Newton':>7} {'chord':>11} {'assemb':>7} "
+          f"{'factor':>7} {'eigsh':>6}")
+    for label, dt, its, chord, tried, asm, fac, eig in ROWS:
+        print(f"  {label:<34} {dt:7.2f} {its:7d} {f'{chord}/{tried}':>11} {asm:7d} {fac:7d} "
+              f"{eig:6d}")
+    total = [sum(r[k] for r in ROWS) for k in range(1, 8)]
+    print(f"  {'total':<34} {total[0]:7.2f} {total[1]:7d} {f'{total[2]}/{total[3]}':>11} "
+          f"{total[4]:7d} {total[5]:7d} {total[6]:6d}")
 
 
 def _surface_record(design, material, mesh):

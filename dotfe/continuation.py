@@ -4,6 +4,18 @@ A ``Problem`` is a residual r(u, lam) over all dofs with some dofs held: ``fixed
 dof indices and their values ``u_fixed(lam) = fixed0 + lam * fixed1`` (lam may move a boundary,
 as in fabrication). ``tangent(u, lam)`` returns (r, K, dr/dlam) over all dofs.
 
+``newton``'s last iteration only confirms convergence: its step is below the tolerance. Where
+the step before it was small (``NewtonOptions.chord_step``), that iteration is tried first on
+the factorization already made, with the residual alone (0.23 ms against 0.80 for the residual
+with its tangent at the production mesh, and no factorization): where its step passes the same
+test the solve ends there, else the iteration is redone as Newton's, from the same state. The
+solve ends in the same state (the chord's step differs from Newton's by about chord_step of
+itself, under 1e-12 of u_scale) after the same iterations. The continuation's corrector does
+not do this: its last factorization gives the path's tangent and stability, and from one a
+step before the point they tilt the next step's plane by about chord_step, which moved the
+path points by 1e-8 to 1e-5 of the load and, over the default surface, changed where four
+thin plates' blocking-force paths stall and lost one design's F (2026-12-24 closing note).
+
 ``newton`` solves at fixed lam. ``trace`` follows the curve r = 0 in (u, lam) by Keller's
 pseudo-arclength method, which passes limit points of lam (the snap) and of any displacement, with
 adaptive steps and cut-backs. A step that cannot converge at the smallest step is reported as a
@@ -33,6 +45,8 @@ class Problem:
     force_scale: float = 1.0          # residual scale (N) for convergence
     band_order: np.ndarray = None     # dofs in band order (``linear``); free dofs not in it
                                       # are its border; None: reverse Cuthill-McKee
+    residual_alone: bool = False      # tangent(u, lam, with_tangent=False) returns (r, None,
+                                      # dr_dlam) without assembling K
 
     def __post_init__(self):
         self.free = np.setdiff1d(np.arange(self.ndofs), self.fixed)
@@ -52,6 +66,12 @@ class Problem:
         if np.any(self.fixed1):
             r_lam = r_lam + K @ self._lift()
         return r[self.free], K, r_lam[self.free]
+
+    def residual(self, u, lam):
+        """The free-dof residual, without assembling the tangent where the problem can."""
+        if self.residual_alone:
+            return self.tangent(u, lam, with_tangent=False)[0][self.free]
+        return self.linearized(u, lam)[0]
 
     def factorize(self, K):
         """``linear.Factorized`` of the free-dof block of the full-dof tangent K."""
@@ -78,11 +98,18 @@ class NewtonOptions:
     max_iterations: int = 14
     u_tol: float = 1e-8               # relative to u_scale (the linear-solve noise floor is ~1e-11)
     r_tol: float = 1e-8               # relative to force_scale
+    chord_step: float = 1e-4          # after a step this small (of u_scale), the next iteration
+                                      # is tried on the same factorization (0: never)
 
 
 def _converged(problem, du, r, opts):
     return (np.max(np.abs(du)) <= opts.u_tol * problem.u_scale
             or np.max(np.abs(r)) <= opts.r_tol * problem.force_scale)
+
+
+def _chord_next(problem, du, opts):
+    """Whether the next iteration, after step du, is tried on the current factorization."""
+    return np.max(np.abs(du)) <= opts.chord_step * problem.u_scale
 
 
 def newton(problem, u, lam, opts=NewtonOptions()):
@@ -95,14 +122,39 @@ def newton(problem, u, lam, opts=NewtonOptions()):
     u = problem.impose(u, lam)
     r, K, _ = problem.linearized(u, lam)
     for it in range(1, opts.max_iterations + 1):
-        du = -problem.factorize(K).solve(r)
+        lu = problem.factorize(K)
+        du = -lu.solve(r)
         if not np.all(np.isfinite(du)):
             raise FloatingPointError("singular tangent")
         if _converged(problem, du, r, opts):
             u[problem.free] += du
             return u, it
-        u, r, K = _backtrack(problem, u, lam, du, np.linalg.norm(r), guard=it > 2)
+        guard = it > 2
+        if it < opts.max_iterations and _chord_next(problem, du, opts):
+            done = _chord_check(problem, u, lam, du, lu, np.linalg.norm(r), guard, opts)
+            if done is not None:
+                return done, it + 1
+        u, r, K = _backtrack(problem, u, lam, du, np.linalg.norm(r), guard)
     raise FloatingPointError(f"no convergence in {opts.max_iterations} Newton iterations")
+
+
+def _chord_check(problem, u, lam, du, lu, r_norm, guard, opts):
+    """The converged state one full step du on from u, where the step after it, on the
+    factorization ``lu``, passes the convergence test; else None (Newton's iteration follows
+    from the same state: ``_backtrack`` takes the full step wherever this would)."""
+    trial = u.copy()
+    trial[problem.free] += du
+    try:
+        r = problem.residual(trial, lam)
+    except FloatingPointError:
+        return None
+    if guard and not np.linalg.norm(r) < r_norm:
+        return None
+    step = -lu.solve(r)
+    if not (np.all(np.isfinite(step)) and _converged(problem, step, r, opts)):
+        return None
+    trial[problem.free] += step
+    return trial
 
 
 def _backtrack(problem, u, lam, du, r_norm, guard):

@@ -43,10 +43,11 @@ class SnapResult:
 
 def _tangent(model, field_sign=0.0, pressure_sign=0.0, pressure=0.0, field=0.0):
     """Residual with lam driving the field (field_sign != 0) or the pressure."""
-    def tangent(u, lam):
+    def tangent(u, lam, with_tangent=True):
         B = field + field_sign * lam
         P = pressure + pressure_sign * lam
         r, K, g = model.residual_and_volume_gradient(u, field=B, pressure=P,
+                                                     with_tangent=with_tangent,
                                                      need_gradient=bool(pressure_sign))
         r_lam = -field_sign * model.field_load
         if pressure_sign:

@@ -80,9 +80,9 @@ class _Indenter:
         H = np.where(lo, g ** 3 / (6 * d), g * g / 2 - d * g / 2 + d * d / 6)
         return h, dh, H
 
-    def tangent(self, U, force):
+    def tangent(self, U, force, with_tangent=True):
         """Shell plus contact energy k s(r_i) H(g_i), g_i = z_i - z_I > 0, plus F z_I."""
-        r_shell, K, _ = self.shell(U[: self.n], 0.0)
+        r_shell, K, _ = self.shell(U[: self.n], 0.0, with_tangent)
         r, z = self.current(U)
         g = z - U[self.n]
         act = (g > 0) & (r < self.radius)
@@ -93,6 +93,10 @@ class _Indenter:
         R = np.append(r_shell, force - np.sum(k * s * h))
         R[zd] += k * s * h
         R[rd] += k * ds * H
+        dR = np.zeros(n + 1)
+        dR[n] = 1.0
+        if not with_tangent:
+            return R, None, dR
         iz = np.full(len(zd), n)
         cols = np.r_[zd, iz, zd, iz, rd, zd, rd, iz, rd]
         rows = np.r_[zd, zd, iz, iz, rd, rd, zd, rd, iz]
@@ -102,8 +106,6 @@ class _Indenter:
         K = K.tocsr()          # one empty row and column more (bmat cost more than the rest)
         K = sp.csr_matrix((K.data, K.indices, np.append(K.indptr, K.indptr[-1])),
                           shape=(n + 1, n + 1)) + C
-        dR = np.zeros(n + 1)
-        dR[n] = 1.0
         return R, K, dR
 
 
@@ -116,7 +118,7 @@ def indentation_problem(fab, pressure=0.0):
     # the indenter's height, coupled to every node in contact, is the band's border
     problem = Problem(ind.tangent, ind.n + 1, base.fixed, base.fixed0, None,
                       u_scale=t, lam_scale=E * t ** 2, force_scale=E * t ** 2,
-                      band_order=fab.model.band_order)
+                      band_order=fab.model.band_order, residual_alone=True)
     return ind, problem
 
 

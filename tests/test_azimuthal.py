@@ -422,3 +422,35 @@ def test_the_report_says_when_an_onset_came_behind_a_face_mode():
     lines = dot_report(r).splitlines()
     assert BEHIND_FACE in next(line for line in lines if "writing ON->OFF:" in line)
     assert BEHIND_FACE not in next(line for line in lines if line.strip().startswith("suction:"))
+
+
+def test_mode_one_folded_band_is_the_reduced_k_1(default_dot):
+    """Mode 1's sign and inertia tests run on its band with b on the axis kept, folded by the
+    axis condition a = -b (``FourierModes._free_band``, ``linear.fold_pairs``): on the reduced
+    dofs that band is the reduced K_1 of the csr route (T^T K_1 T, symmetrized) to round-off
+    (measured 1.5e-16 of its largest entry), b's rows are the identity's, and the Cholesky
+    and the pivot count agree with the csr route's sign and the dense eigenvalues along the
+    writing path, where n = 1 goes unstable before the fold."""
+    from dotfe.loading import critical_load
+    fm, ndofs = FourierModes(default_dot.model), default_dot.model.ndofs
+    snap = critical_load(default_dot, default_dot.u_on, "field")
+    layout, signs = fm._band_layout(1, full=True), set()
+    for point in snap.path[::3]:
+        u = point.u[:ndofs]
+        reduced = fm._reduced_stiffness(u, 1, 0.0, None)
+        ab = fm._free_band(u, 1, 0.0, None)
+        w, n = ab.shape[0] - 1, ab.shape[1]
+        A = np.zeros((n, n))
+        for j in range(n):
+            i = np.arange(max(0, j - w), j + 1)
+            A[i, j] = A[j, i] = ab[w + i - j, j]
+        kept = layout.position[fm._kept[1]]
+        dense = reduced.toarray()
+        assert np.abs(A[np.ix_(kept, kept)] - dense).max() <= 1e-14 * np.abs(dense).max()
+        axis_b = np.setdiff1d(np.arange(n), kept)
+        assert np.array_equal(A[axis_b], np.eye(n)[axis_b])
+        definite = fm.stiffness_positive_definite(u, 1)
+        assert definite == fm._band_layout(1).positive_definite(reduced)
+        assert fm.stiffness_negative_eigenvalues(u, 1) == int(np.sum(np.linalg.eigvalsh(dense) < 0))
+        signs.add(definite)
+    assert signs == {True, False}          # both signs met: the comparison can fail

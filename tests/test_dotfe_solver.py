@@ -10,6 +10,8 @@
 - ``azimuthal``'s compiled volume Hessian of mode n against the skfem form.
 - Fabrication's push (``continuation.step_parameter`` with ``bifurcation``) against the old
   stepping: the same dot to the Newton tolerance, in fewer assemblies.
+- ``newton``'s chord check (its last iteration on the factorization before it) against
+  Newton's last iteration: the same iterations and state, one factorization fewer.
 """
 import numpy as np
 import pytest
@@ -194,3 +196,33 @@ def test_the_push_starts_along_its_tangent_and_lands_on_the_same_dot(monkeypatch
     (u_old, n_old), (u_new, n_new) = runs
     assert np.max(np.abs(u_new - u_old)) <= 1e-7 * design.thickness
     assert n_new < 0.8 * n_old
+
+
+def _counting_factorizations(monkeypatch):
+    import dotfe.continuation as continuation
+    made = []
+    factorize = continuation.Problem.factorize
+
+    def counted(self, K):
+        made.append(1)
+        return factorize(self, K)
+    monkeypatch.setattr(continuation.Problem, "factorize", counted)
+    return made
+
+
+def test_the_chord_check_ends_newton_where_newton_would(default_dot, monkeypatch):
+    """Newton from the ON state to its equilibrium under a field and suction, with and without
+    the chord check: the same iteration count, the same state within 1e-12 t (the chord's last
+    step differs from Newton's by about chord_step of a step already below the tolerance,
+    1e-8 t), and one factorization fewer (the last iteration's)."""
+    from dotfe.continuation import NewtonOptions, newton
+    problem = default_dot.clamped_problem(_tangent(default_dot.model, pressure=-20e3, field=-0.2))
+    made, runs = _counting_factorizations(monkeypatch), []
+    for opts in (NewtonOptions(chord_step=0.0), NewtonOptions()):
+        made.clear()
+        u, its = newton(problem, default_dot.u_on, 0.0, opts)
+        runs.append((u, its, len(made)))
+    (u_newton, its_newton, made_newton), (u_chord, its_chord, made_chord) = runs
+    assert its_chord == its_newton >= 3
+    assert np.max(np.abs(u_chord - u_newton)) <= 1e-12 * default_dot.design.thickness
+    assert made_chord == made_newton - 1

@@ -157,12 +157,18 @@ def test_coarse_critical_pressure_against_the_axisymmetric_fold(coarse_dot, axis
     assert np.all(np.diff(ps.pole) < 0)          # suction lowers the bump, step by step
 
 
-def test_coarse_blocking_force_against_the_axisymmetric_one(coarse_dot, axisymmetric):
+@pytest.fixture(scope="module")
+def coarse_indentation(coarse_dot):
+    """The coarse dot's blocking-force path (9 s): two tests read it."""
+    return blocking_force(coarse_dot, coarse_dot.u_on)
+
+
+def test_coarse_blocking_force_against_the_axisymmetric_one(coarse_indentation, axisymmetric):
     """The flat indenter (0.8 D) pressed on the pole until the force has fallen 10 %: the peak
     within 5 % of the axisymmetric production F (60.49 mN; measured 59.77 mN, -1.2 %; on
     32 x 6 x 2, -6 %, ``test_medium_blocking_force``), reached after the travel the axisymmetric
     model needs within 20 % (0.22 mm), along a path the inertia calls stable up to the peak."""
-    ind = blocking_force(coarse_dot, coarse_dot.u_on)
+    ind = coarse_indentation
     assert ind.blocking_force == pytest.approx(axisymmetric["F"], rel=0.05)
     assert ind.ended == "the force fell 10 % past its peak"
     peak = int(np.argmax(ind.force))
@@ -251,11 +257,12 @@ def test_six_cells_through_t_critical_pressure_is_the_fourier_onset():
     assert ps.fold_pressure == pytest.approx(axi.critical_pressure_kPa * 1e3, rel=0.03)
 
 
-def test_blocking_force_does_not_depend_on_the_penalty(coarse_dot, monkeypatch):
+def test_blocking_force_does_not_depend_on_the_penalty(coarse_dot, coarse_indentation,
+                                                      monkeypatch):
     """The contact penalty (1e3 E / t per area) is stiff enough: ten times stiffer changes F
     by less than 0.1 % (measured 0.015 %) on the coarse mesh, so the penetration it allows is
     not part of the force."""
     from dotfe.solid3d import indenter
-    f = blocking_force(coarse_dot, coarse_dot.u_on).blocking_force
+    f = coarse_indentation.blocking_force
     monkeypatch.setattr(indenter, "PENALTY", 10 * indenter.PENALTY)
     assert blocking_force(coarse_dot, coarse_dot.u_on).blocking_force == pytest.approx(f, rel=1e-3)

@@ -13,7 +13,7 @@ from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.solid3d.indenter import blocking_force
 from dotfe.solid3d.mesh import Mesh3DSpec
 from dotfe.solid3d.protocol import fabricate3d, mirror_state
-from dotfe.solid3d.suction import critical_pressure
+from dotfe.solid3d.suction import critical_pressure, pressurize
 from dotfe.solid3d.writing import field_path, field_ramp
 
 DESIGN = DotDesign(thickness=0.2e-3, prestretch=0.15)
@@ -70,20 +70,44 @@ def test_ramp_and_arclength_find_the_same_first_limit_point(coarse_dot):
     assert np.all(np.diff(ramp.fields) > 0) and np.all(np.diff(ramp.pole) < 0)
 
 
+@pytest.fixture(scope="module")
+def half_and_full():
+    """The coarse quadrant dot on the half model (y = 0 mirror) and on the full disk (6 and
+    19 CPU s)."""
+    return (fabricate3d(DESIGN, Material(), COARSE, "quadrant"),
+            fabricate3d(DESIGN, Material(), Mesh3DSpec(16, 3, 1, half=False), "quadrant"))
+
+
 @pytest.mark.slow
-def test_half_and_full_models_agree():
+def test_half_and_full_models_agree(half_and_full):
     """The y = 0 mirror is a symmetry of the quadrant remanence, of a field tilted in the x-z
     plane, of the chamber pressure and of the centred indenter, so the half model is exact.
     On the coarse mesh both give the same fabricated height (to the solver tolerance, 1e-5),
-    the same jumps of the field ramp at 1 deg tilt (the same bisection steps, to 1 uT), the
-    same P_cr to the bracket (two widths of 50 Pa, where Newton at the singular point may
-    decide a probe differently; the full disk has the sin mode of each n the half lacks, with
-    the same load) and the same blocking force (1e-6: the half model's doubled force and its
-    mirror-plane nodes' half shares of the face are right). No field acts on P_cr and F, so
-    the remanence does not enter them and one pair of dots serves all four."""
-    half = fabricate3d(DESIGN, Material(), COARSE, "quadrant")
-    full = fabricate3d(DESIGN, Material(), Mesh3DSpec(16, 3, 1, half=False), "quadrant")
+    the same first jump of the field ramp at 1 deg tilt (the same bisection steps, to 1 uT),
+    the same state under a suction of 50 kPa (its pole to 1e-6: the pressure on the
+    mirror-plane nodes' half shares of the face) and the same force along the first 0.12 mm of
+    the indentation (1e-6: the half model's doubled force and its mirror-plane nodes' half
+    shares), past which the whole paths are compared in ``..._along_whole_paths`` (long: 95
+    CPU s more). No field acts on the pressure and the indenter, so the remanence does not
+    enter them and one pair of dots serves all four."""
+    half, full = half_and_full
     assert full.heights()[0] == pytest.approx(half.heights()[0], rel=1e-5)
+    b = [field_ramp(d, d.u_on, 1.0, keep_states=False, max_jumps=1).jumps for d in (half, full)]
+    assert [j[0] for j in b[1]] == pytest.approx([j[0] for j in b[0]], abs=1e-6)
+    pole = [d.pole_deflection(pressurize(d, d.u_on, -50e3)) for d in (half, full)]
+    assert pole[1] == pytest.approx(pole[0], rel=1e-6)
+    f = [blocking_force(d, d.u_on, max_travel_ratio=0.6) for d in (half, full)]
+    assert len(f[0].force) > 5 and f[1].travel == pytest.approx(f[0].travel, abs=1e-12)
+    assert f[1].force == pytest.approx(f[0].force, rel=1e-6)
+
+
+@pytest.mark.long
+def test_half_and_full_models_agree_along_whole_paths(half_and_full):
+    """As ``test_half_and_full_models_agree``, along the whole paths: every jump of the field
+    ramp (to 1 uT), the same P_cr to the bracket (two widths of 50 Pa, where Newton at the
+    singular point may decide a probe differently; the full disk has the sin mode of each n
+    the half lacks, with the same load) and the same blocking force (1e-6)."""
+    half, full = half_and_full
     b_half = field_ramp(half, half.u_on, 1.0, keep_states=False).jumps
     b_full = field_ramp(full, full.u_on, 1.0, keep_states=False).jumps
     assert [j[0] for j in b_full] == pytest.approx([j[0] for j in b_half], abs=1e-6)
