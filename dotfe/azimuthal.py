@@ -417,7 +417,8 @@ class FourierModes:
         (``_bands_in_powers_of_n``) and combined per n, entry by entry as ``stiffness``
         combines their data, so the band is the one its csr would scatter into, to the last bit
         (a fifth of the time)."""
-        layout = layout or self._band_layout(2, full=True)      # n >= 2 hold the same dofs
+        if layout is None:
+            layout = self._band_layout(2, full=True)      # n >= 2 hold the same dofs
         P, Q, S, H0, H1 = self._bands_in_powers_of_n(u0, layout, with_pressure=bool(pressure))
         ab = combine_in_powers(np.empty_like(P, order="F"), P, Q, S, float(n))
         if pressure:
@@ -435,7 +436,7 @@ class FourierModes:
         if state != key:
             kept = {}
             self._last_bands = (key, kept)
-        bands = kept.setdefault(id(layout), {})
+        bands = kept.setdefault(layout, {})
 
         def band(data):
             return layout.upper_band(self._pattern.from_data(data))[0]

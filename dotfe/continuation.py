@@ -8,9 +8,9 @@ as in fabrication). ``tangent(u, lam)`` returns (r, K, dr/dlam) over all dofs.
 the step before it was small (``NewtonOptions.chord_step``), that iteration is tried first on
 the factorization already made, with the residual alone (0.23 ms against 0.80 for the residual
 with its tangent at the production mesh, and no factorization): where its step passes the same
-test the solve ends there, else the iteration is redone as Newton's, from the same state. The
-solve ends in the same state (the chord's step differs from Newton's by about chord_step of
-itself, under 1e-12 of u_scale) after the same iterations. The continuation's corrector does
+test and has contracted quadratically the solve ends there, else the iteration is redone as
+Newton's, from the same state. The solve ends in the same state (the chord's step differs from
+Newton's by about chord_step of itself, under 1e-12 of u_scale) after the same iterations. The continuation's corrector does
 not do this: its last factorization gives the path's tangent and stability, and from one a
 step before the point they tilt the next step's plane by about chord_step, which moved the
 path points by 1e-8 to 1e-5 of the load and, over the default surface, changed where four
@@ -21,6 +21,7 @@ pseudo-arclength method, which passes limit points of lam (the snap) and of any 
 adaptive steps and cut-backs. A step that cannot converge at the smallest step is reported as a
 ``ContinuationFailure``: never a silently wrong number.
 """
+import inspect
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -45,14 +46,15 @@ class Problem:
     force_scale: float = 1.0          # residual scale (N) for convergence
     band_order: np.ndarray = None     # dofs in band order (``linear``); free dofs not in it
                                       # are its border; None: reverse Cuthill-McKee
-    residual_alone: bool = False      # tangent(u, lam, with_tangent=False) returns (r, None,
-                                      # dr_dlam) without assembling K
 
     def __post_init__(self):
         self.free = np.setdiff1d(np.arange(self.ndofs), self.fixed)
         if self.fixed1 is None:
             self.fixed1 = np.zeros_like(self.fixed0)
         self._layout = None
+        # a tangent that takes ``with_tangent`` returns (r, None, dr/dlam) when it is False
+        self._residual_alone = (callable(self.tangent) and
+                                "with_tangent" in inspect.signature(self.tangent).parameters)
 
     def impose(self, u, lam):
         u = u.copy()
@@ -69,7 +71,7 @@ class Problem:
 
     def residual(self, u, lam):
         """The free-dof residual, without assembling the tangent where the problem can."""
-        if self.residual_alone:
+        if self._residual_alone:
             return self.tangent(u, lam, with_tangent=False)[0][self.free]
         return self.linearized(u, lam)[0]
 
@@ -99,7 +101,9 @@ class NewtonOptions:
     u_tol: float = 1e-8               # relative to u_scale (the linear-solve noise floor is ~1e-11)
     r_tol: float = 1e-8               # relative to force_scale
     chord_step: float = 1e-4          # after a step this small (of u_scale), the next iteration
-                                      # is tried on the same factorization (0: never)
+                                      # is tried on the same factorization (0: never) ...
+    chord_contraction: float = 1e-2   # ... and ends the solve only where its step is this much
+                                      # smaller than the last (quadratic convergence)
 
 
 def _converged(problem, du, r, opts):
@@ -117,7 +121,8 @@ def newton(problem, u, lam, opts=NewtonOptions()):
 
     Backtracking: a step that would invert an element, or (after the first few iterations)
     raise the residual, is halved. The first catches guesses far from equilibrium, the second
-    the two-cycles a contact edge or a nearly flat region can set up.
+    the two-cycles a contact edge or a nearly flat region can set up. After a small step the
+    next iteration is first tried on the same factorization (``_chord_check``).
     """
     u = problem.impose(u, lam)
     r, K, _ = problem.linearized(u, lam)
@@ -140,7 +145,9 @@ def newton(problem, u, lam, opts=NewtonOptions()):
 
 def _chord_check(problem, u, lam, du, lu, r_norm, guard, opts):
     """The converged state one full step du on from u, where the step after it, on the
-    factorization ``lu``, passes the convergence test; else None (Newton's iteration follows
+    factorization ``lu``, passes the convergence test and is ``chord_contraction`` of du or
+    less (where Newton converges only linearly, as at a contact's degenerate first touch, the
+    chord's step can be half of Newton's: not taken); else None (Newton's iteration follows
     from the same state: ``_backtrack`` takes the full step wherever this would)."""
     trial = u.copy()
     trial[problem.free] += du
@@ -151,7 +158,8 @@ def _chord_check(problem, u, lam, du, lu, r_norm, guard, opts):
     if guard and not np.linalg.norm(r) < r_norm:
         return None
     step = -lu.solve(r)
-    if not (np.all(np.isfinite(step)) and _converged(problem, step, r, opts)):
+    if not (np.all(np.isfinite(step)) and _converged(problem, step, r, opts)
+            and np.max(np.abs(step)) <= opts.chord_contraction * np.max(np.abs(du))):
         return None
     trial[problem.free] += step
     return trial

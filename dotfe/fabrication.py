@@ -77,8 +77,7 @@ class Fabricated:
 
 
 def clamped_problem(model, design, tangent, fraction):
-    """Held dofs: u_r = 0 on the axis; on the edge u_z = 0 and u_r = -lam (a0 - D/2).
-    ``tangent`` is the model's (``_elastic``, ``loading._tangent``): it can leave K out."""
+    """Held dofs: u_r = 0 on the axis; on the edge u_z = 0 and u_r = -lam (a0 - D/2)."""
     plate = model.plate
     axis, edge = plate.axis(), plate.edge_face()
     push = design.plate_radius - design.clamp_radius
@@ -89,7 +88,7 @@ def clamped_problem(model, design, tangent, fraction):
     return Problem(tangent, model.ndofs, fixed, held, move if pushed_by_lam else None,
                    u_scale=design.thickness, lam_scale=1.0,
                    force_scale=model.material.youngs_modulus * design.thickness ** 2,
-                   band_order=model.band_order, residual_alone=True)
+                   band_order=model.band_order)
 
 
 def mirror_state(plate, u):

@@ -118,7 +118,7 @@ def indentation_problem(fab, pressure=0.0):
     # the indenter's height, coupled to every node in contact, is the band's border
     problem = Problem(ind.tangent, ind.n + 1, base.fixed, base.fixed0, None,
                       u_scale=t, lam_scale=E * t ** 2, force_scale=E * t ** 2,
-                      band_order=fab.model.band_order, residual_alone=True)
+                      band_order=fab.model.band_order)
     return ind, problem
 
 

@@ -430,15 +430,21 @@ def test_mode_one_folded_band_is_the_reduced_k_1(default_dot):
     dofs that band is the reduced K_1 of the csr route (T^T K_1 T, symmetrized) to round-off
     (measured 1.5e-16 of its largest entry), b's rows are the identity's, and the Cholesky
     and the pivot count agree with the csr route's sign and the dense eigenvalues along the
-    writing path, where n = 1 goes unstable before the fold."""
+    writing path, where n = 1 goes unstable before the fold; the same under a pressure and with
+    the indenter's contact."""
+    from dotfe.asymmetric import contact_stiffness
     from dotfe.loading import critical_load
+    from dotfe.reading import _Indenter, blocking_force
     fm, ndofs = FourierModes(default_dot.model), default_dot.model.ndofs
     snap = critical_load(default_dot, default_dot.u_on, "field")
+    pressed = blocking_force(default_dot, default_dot.u_on).path[5].u
+    contact = contact_stiffness(fm, _Indenter(default_dot, 0.0), pressed)
+    cases = [(p.u[:ndofs], 0.0, None) for p in snap.path[::3]]
+    cases += [(snap.path[3].u[:ndofs], -20e3, None), (pressed[:ndofs], 0.0, contact)]
     layout, signs = fm._band_layout(1, full=True), set()
-    for point in snap.path[::3]:
-        u = point.u[:ndofs]
-        reduced = fm._reduced_stiffness(u, 1, 0.0, None)
-        ab = fm._free_band(u, 1, 0.0, None)
+    for u, pressure, extra in cases:
+        reduced = fm._reduced_stiffness(u, 1, pressure, extra)
+        ab = fm._free_band(u, 1, pressure, extra)
         w, n = ab.shape[0] - 1, ab.shape[1]
         A = np.zeros((n, n))
         for j in range(n):
@@ -449,8 +455,9 @@ def test_mode_one_folded_band_is_the_reduced_k_1(default_dot):
         assert np.abs(A[np.ix_(kept, kept)] - dense).max() <= 1e-14 * np.abs(dense).max()
         axis_b = np.setdiff1d(np.arange(n), kept)
         assert np.array_equal(A[axis_b], np.eye(n)[axis_b])
-        definite = fm.stiffness_positive_definite(u, 1)
+        definite = fm.stiffness_positive_definite(u, 1, pressure, extra)
         assert definite == fm._band_layout(1).positive_definite(reduced)
-        assert fm.stiffness_negative_eigenvalues(u, 1) == int(np.sum(np.linalg.eigvalsh(dense) < 0))
+        negative = int(np.sum(np.linalg.eigvalsh(dense) < 0))
+        assert fm.stiffness_negative_eigenvalues(u, 1, pressure, extra) == negative
         signs.add(definite)
     assert signs == {True, False}          # both signs met: the comparison can fail

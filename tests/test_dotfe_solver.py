@@ -226,3 +226,33 @@ def test_the_chord_check_ends_newton_where_newton_would(default_dot, monkeypatch
     assert its_chord == its_newton >= 3
     assert np.max(np.abs(u_chord - u_newton)) <= 1e-12 * default_dot.design.thickness
     assert made_chord == made_newton - 1
+
+
+def test_a_rejected_chord_check_leaves_newtons_path_as_it_was(monkeypatch):
+    """At a degenerate root, r = (u - 1)^3, Newton converges only linearly (its error falls by
+    2/3 an iteration), as at a contact ramp's first touch: once its steps are small the chord
+    check is tried, but its step (8/81 of the error against Newton's 1/3) has not contracted
+    quadratically, so each try is rejected and Newton's iteration follows from the same state:
+    the same iterations and the same state to the last bit as without the check."""
+    import scipy.sparse as sp
+    import dotfe.continuation as continuation
+    from dotfe.continuation import NewtonOptions, newton
+
+    def tangent(u, lam, with_tangent=True):
+        r = np.array([u[0], (u[1] - 1.0) ** 3])
+        K = sp.csr_matrix(np.diag([1.0, 3 * (u[1] - 1.0) ** 2])) if with_tangent else None
+        return r, K, np.zeros(2)
+    # the residual test at 1e-20: the steps are tried down to an error of 2e-7
+    problem = Problem(tangent, 2, np.array([0]), np.array([0.0]), force_scale=1e-12)
+    tried, check = [], continuation._chord_check
+
+    def counted(*args):
+        tried.append(check(*args))
+        return tried[-1]
+    monkeypatch.setattr(continuation, "_chord_check", counted)
+    runs = [newton(problem, np.array([0.0, 2.0]), 0.0, NewtonOptions(max_iterations=80,
+                                                                      chord_step=step))
+            for step in (0.0, 1e-4)]
+    assert len(tried) >= 10 and all(done is None for done in tried)
+    assert runs[1][1] == runs[0][1] and np.array_equal(runs[1][0], runs[0][0])
+    assert runs[0][0][1] == pytest.approx(1.0, abs=1e-6)
