@@ -3,8 +3,9 @@
 Prints, for each step (fabrication, P_cr, B_c both ways, F, the Fourier checks), the time, the
 Newton iterations (and of them, those a chord check ended, of the checks tried:
 ``continuation._chord_check``), the tangent assemblies, the factorizations of the free-dof
-tangent and the eigen-solves; then optional pressure sweeps. Step times are CPU times of this one-threaded
-process (the machine is shared: wall times vary with its load; the wall total is printed too).
+tangent and the eigen-solves; then optional pressure sweeps. Step times are CPU times of this
+one-threaded process (the machine is shared: wall times vary with its load; the wall total is
+printed too).
 Run on one core:
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bench_dot.py [--thickness-mm 0.2]
         [--prestretch 0.15] [--modes 8] [--workers] [--surface-record] [--sweep-levels 0]

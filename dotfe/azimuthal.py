@@ -37,7 +37,7 @@ from skfem import Basis, BilinearForm, ElementTriP2, ElementVector, FacetBasis
 from dotfe import kinematics as kin
 from dotfe.assembly import CsrPattern, quadratic_element_matrices
 from dotfe.linear import (BandLayout, band_negative_eigenvalues, band_positive_definite,
-                          combine_in_powers, fold_pairs, subtract_linear)
+                          combine_in_powers, subtract_linear)
 from dotfe.material import stress_and_tangent
 from dotfe.surface_file import REFERENCE_DENSITY   # the surface stores frequencies at it
 from dotfe.mesh import INTORDER
@@ -133,8 +133,7 @@ class FourierModes:
         self._facet_in_pattern = None       # where the bottom face's entries sit in K_n's
         self._per_n = None                  # B' = B_1 - B_0, the part of B_n proportional to n
         self._last_reduced = (None, {})     # the last state's K_n, by (n, pressure)
-        self._last_bands = (None, {})       # the last state's P, Q, S, H^0, H^1 as bands,
-                                            # by layout
+        self._last_bands = (None, {})       # the last state's P, Q, S, H^0, H^1 as bands
 
     def _state(self, u0):
         """The axisymmetric F0 at the quadrature points and its two tangents (those of the last
@@ -379,46 +378,29 @@ class FourierModes:
         is > 0 (M_n is positive definite: Sylvester's inertia): one banded Cholesky, no
         eigen-solve. Where it is not, the omega^2 below zero may lie far below the one
         ``lowest_eigenvalue`` finds."""
-        return band_positive_definite(self._free_band(u0, n, pressure, extra))
+        return self._on_band(u0, n, pressure, extra, BandLayout.positive_definite,
+                             band_positive_definite)
 
     def stiffness_negative_eigenvalues(self, u0, n, pressure=0.0, extra=None):
         """How many omega^2 of mode n are negative at u0 (K_n plus ``extra``: the inertia of
         its banded LDL^T, ``linear``); None where a pivot vanishes. A mode of the concave face
         far below zero counts as one: a shell mode going unstable past it adds one more."""
-        return band_negative_eigenvalues(self._free_band(u0, n, pressure, extra))
+        return self._on_band(u0, n, pressure, extra, BandLayout.negative_eigenvalues,
+                             band_negative_eigenvalues)
 
-    def _free_band(self, u0, n, pressure, extra):
-        """A band whose Cholesky and inertia are those of mode n's free-dof K_n (plus
-        ``extra``): for n >= 2 its band (``_band``); for n = 1 the band with b on the axis
-        kept, folded by the axis condition a = -b (``reduce``'s change of variables,
-        ``linear.fold_pairs``), b's rows then the identity's. The csr route to the reduced
-        K_1 (two sparse products and a symmetrization) took 100 of the 110 ms of a test at
-        t = 0.025 mm; ``tests/test_azimuthal.py`` compares the fold with it."""
-        if n != 1:
-            return self._band(u0, n, pressure, extra)
-        ab = self._band(u0, 1, pressure, extra, self._band_layout(1, full=True))
-        keep, drop = self._axis_pairs()
-        reach = int(np.max(np.abs(keep - drop)))
-        wide = np.zeros((ab.shape[0] + reach, ab.shape[1]), order="F")
-        wide[reach:] = ab
-        return fold_pairs(wide, keep, drop, ab.shape[0] - 1)
+    def _on_band(self, u0, n, pressure, extra, test, band_test):
+        """test(layout, K) of mode n's free-dof K_n (plus ``extra``) at u0, or for n >= 2
+        band_test(ab) of its band, combined from the state's parts (``_band``)."""
+        if n == 1:              # the axis condition a = -b is a change of variables
+            return test(self._band_layout(n), self._reduced_stiffness(u0, n, pressure, extra))
+        return band_test(self._band(u0, n, pressure, extra))
 
-    def _axis_pairs(self):
-        """Band places (of mode 1's full band layout) of the axis' a and b dofs, paired as
-        ``_transform`` pairs them (by Z)."""
-        layout = self._band_layout(1, full=True)
-        _, axis = self.held_dofs(1)
-        by_z = [axis[k][np.argsort(self._nodes[1, axis[k]])] for k in (0, 1)]
-        return layout.position[by_z[0]], layout.position[by_z[1]]
-
-    def _band(self, u0, n, pressure=0.0, extra=None, layout=None):
-        """The band (upper storage) of K_n - dP H_n (plus ``extra``) on mode n >= 2's free dofs
-        (or ``layout``'s): P + n Q + n^2 S and H^0 + n H^1 scattered once per state and layout
-        (``_bands_in_powers_of_n``) and combined per n, entry by entry as ``stiffness``
-        combines their data, so the band is the one its csr would scatter into, to the last bit
-        (a fifth of the time)."""
-        if layout is None:
-            layout = self._band_layout(2, full=True)      # n >= 2 hold the same dofs
+    def _band(self, u0, n, pressure=0.0, extra=None):
+        """The band (upper storage) of K_n - dP H_n (plus ``extra``) on mode n >= 2's free dofs:
+        P + n Q + n^2 S and H^0 + n H^1 scattered once per state (``_bands_in_powers_of_n``)
+        and combined per n, entry by entry as ``stiffness`` combines their data, so the band
+        is the one its csr would scatter into, to the last bit (a fifth of the time)."""
+        layout = self._band_layout(2, full=True)      # n >= 2 hold the same dofs
         P, Q, S, H0, H1 = self._bands_in_powers_of_n(u0, layout, with_pressure=bool(pressure))
         ab = combine_in_powers(np.empty_like(P, order="F"), P, Q, S, float(n))
         if pressure:
@@ -432,11 +414,10 @@ class FourierModes:
         as bands of ``layout`` (H^0, H^1 only ``with_pressure``, else None); those of the last
         state kept."""
         key = u0.tobytes()
-        state, kept = self._last_bands
+        state, bands = self._last_bands
         if state != key:
-            kept = {}
-            self._last_bands = (key, kept)
-        bands = kept.setdefault(layout, {})
+            bands = {}
+            self._last_bands = (key, bands)
 
         def band(data):
             return layout.upper_band(self._pattern.from_data(data))[0]
@@ -466,13 +447,11 @@ class FourierModes:
 
     def _band_layout(self, n, full=False):
         """Mode n's free dofs numbered through the thickness first (by R, then Z): of the
-        reduced K_n, or (``full``) of the whole K_n with its held dofs left out (the same band,
-        the same order; for n = 1 b on the axis is kept)."""
+        reduced K_n, or (``full``, n >= 2) of the whole K_n with its held dofs left out (the
+        same band, the same order)."""
         if (n, full) not in self._layouts:
             self._transform(n)
             kept = self._kept[n]
-            if full and n == 1:     # b on the axis kept too (``_free_band`` folds it)
-                kept = np.setdiff1d(np.arange(self.basis.N), self.held_dofs(1)[0])
             R, Z = self._nodes
             if full:
                 layout = BandLayout(self.basis.N, kept, np.lexsort((Z, R)))

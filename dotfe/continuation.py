@@ -10,11 +10,12 @@ the factorization already made, with the residual alone (0.23 ms against 0.80 fo
 with its tangent at the production mesh, and no factorization): where its step passes the same
 test and has contracted quadratically the solve ends there, else the iteration is redone as
 Newton's, from the same state. The solve ends in the same state (the chord's step differs from
-Newton's by about chord_step of itself, under 1e-12 of u_scale) after the same iterations. The continuation's corrector does
-not do this: its last factorization gives the path's tangent and stability, and from one a
-step before the point they tilt the next step's plane by about chord_step, which moved the
-path points by 1e-8 to 1e-5 of the load and, over the default surface, changed where four
-thin plates' blocking-force paths stall and lost one design's F (2026-12-24 closing note).
+Newton's by about chord_step of itself, under 1e-12 of u_scale) after the same iterations. The
+continuation's corrector does not do this: its last factorization gives the path's tangent and
+stability, and from one a step before the point they tilt the next step's plane by about
+chord_step, which moved the path points by 1e-8 to 1e-5 of the load and, over the default
+surface, changed where four thin plates' blocking-force paths stall and lost one design's F
+(the closing note of 2026-12-24).
 
 ``newton`` solves at fixed lam. ``trace`` follows the curve r = 0 in (u, lam) by Keller's
 pseudo-arclength method, which passes limit points of lam (the snap) and of any displacement, with
@@ -146,9 +147,9 @@ def newton(problem, u, lam, opts=NewtonOptions()):
 def _chord_check(problem, u, lam, du, lu, r_norm, guard, opts):
     """The converged state one full step du on from u, where the step after it, on the
     factorization ``lu``, passes the convergence test and is ``chord_contraction`` of du or
-    less (where Newton converges only linearly, as at a contact's degenerate first touch, the
-    chord's step can be half of Newton's: not taken); else None (Newton's iteration follows
-    from the same state: ``_backtrack`` takes the full step wherever this would)."""
+    less (where Newton converges only linearly, as at a degenerate root, the chord's step is
+    not Newton's: not taken); else None (Newton's iteration follows from the same state:
+    ``_backtrack`` takes the full step wherever this would)."""
     trial = u.copy()
     trial[problem.free] += du
     try:

@@ -130,35 +130,6 @@ def subtract_linear(out, c, a, b, x):
 
 
 @numba.njit(cache=True)
-def fold_pairs(ab, keep, drop, w):
-    """T^T A T in place, for the symmetric band A in upper storage ab and T the change of
-    variables u_drop[k] = -u_keep[k] (band places): row and column drop[k] are subtracted from
-    keep[k]'s, then become the identity's, so A's Cholesky and inertia are then T^T A T's (one
-    eigenvalue 1 more per pair). The pairs are folded in order, each on the matrix the ones
-    before it left; ab's half-width must exceed A's, w, by each pair's distance, and a drop
-    row, folds before it included, must have no entry farther than w from its diagonal (the
-    axis' dofs lie within a few band places of each other, w is 57 or more)."""
-    W, n = ab.shape[0] - 1, ab.shape[1]
-    for k in range(len(keep)):
-        p, q = keep[k], drop[k]
-        if w + abs(p - q) > W:
-            raise ValueError("a pair is farther apart than the band has room for")
-        lo, hi = max(0, q - w), min(n - 1, q + w)
-        app = ab[W, p]
-        apq = ab[W + min(p, q) - max(p, q), max(p, q)]
-        aqq = ab[W, q]
-        for j in range(lo, hi + 1):                 # A[p, j] -= A[q, j]
-            if j != p and j != q:
-                ab[W + min(p, j) - max(p, j), max(p, j)] -= ab[W + min(q, j) - max(q, j),
-                                                             max(q, j)]
-        ab[W, p] = app - 2.0 * apq + aqq
-        for j in range(lo, hi + 1):                 # b's row and column: the identity's
-            ab[W + min(q, j) - max(q, j), max(q, j)] = 0.0
-        ab[W, q] = 1.0
-    return ab
-
-
-@numba.njit(cache=True)
 def _negative_pivots(ab, w):
     """The number of negative pivots of the LDL^T (no pivoting) of the symmetric band matrix
     whose upper triangle ab holds (A[i, j] = ab[w + i - j, j], i <= j), factorized in place;

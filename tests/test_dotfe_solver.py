@@ -230,10 +230,10 @@ def test_the_chord_check_ends_newton_where_newton_would(default_dot, monkeypatch
 
 def test_a_rejected_chord_check_leaves_newtons_path_as_it_was(monkeypatch):
     """At a degenerate root, r = (u - 1)^3, Newton converges only linearly (its error falls by
-    2/3 an iteration), as at a contact ramp's first touch: once its steps are small the chord
-    check is tried, but its step (8/81 of the error against Newton's 1/3) has not contracted
-    quadratically, so each try is rejected and Newton's iteration follows from the same state:
-    the same iterations and the same state to the last bit as without the check."""
+    2/3 an iteration), as where a contact ramp's stiffness vanishes: once its steps are small
+    the chord check is tried, but its step (8/81 of the error against Newton's 1/3) has not
+    contracted quadratically, so each try is rejected and Newton's iteration follows from the
+    same state: the same iterations and the same state to the last bit as without it."""
     import scipy.sparse as sp
     import dotfe.continuation as continuation
     from dotfe.continuation import NewtonOptions, newton
