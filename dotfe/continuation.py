@@ -112,11 +112,6 @@ def _converged(problem, du, r, opts):
             or np.max(np.abs(r)) <= opts.r_tol * problem.force_scale)
 
 
-def _chord_next(problem, du, opts):
-    """Whether the next iteration, after step du, is tried on the current factorization."""
-    return np.max(np.abs(du)) <= opts.chord_step * problem.u_scale
-
-
 def newton(problem, u, lam, opts=NewtonOptions()):
     """Solve r(u, lam) = 0 at fixed lam from the guess u; returns (u, iterations).
 
@@ -135,12 +130,12 @@ def newton(problem, u, lam, opts=NewtonOptions()):
         if _converged(problem, du, r, opts):
             u[problem.free] += du
             return u, it
-        guard = it > 2
-        if it < opts.max_iterations and _chord_next(problem, du, opts):
-            done = _chord_check(problem, u, lam, du, lu, np.linalg.norm(r), guard, opts)
+        guard, r_norm = it > 2, np.linalg.norm(r)
+        if it < opts.max_iterations and np.max(np.abs(du)) <= opts.chord_step * problem.u_scale:
+            done = _chord_check(problem, u, lam, du, lu, r_norm, guard, opts)
             if done is not None:
                 return done, it + 1
-        u, r, K = _backtrack(problem, u, lam, du, np.linalg.norm(r), guard)
+        u, r, K = _backtrack(problem, u, lam, du, r_norm, guard)
     raise FloatingPointError(f"no convergence in {opts.max_iterations} Newton iterations")
 
 

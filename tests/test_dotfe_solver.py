@@ -198,18 +198,6 @@ def test_the_push_starts_along_its_tangent_and_lands_on_the_same_dot(monkeypatch
     assert n_new < 0.8 * n_old
 
 
-def _counting_factorizations(monkeypatch):
-    import dotfe.continuation as continuation
-    made = []
-    factorize = continuation.Problem.factorize
-
-    def counted(self, K):
-        made.append(1)
-        return factorize(self, K)
-    monkeypatch.setattr(continuation.Problem, "factorize", counted)
-    return made
-
-
 def test_the_chord_check_ends_newton_where_newton_would(default_dot, monkeypatch):
     """Newton from the ON state to its equilibrium under a field and suction, with and without
     the chord check: the same iteration count, the same state within 1e-12 t (the chord's last
@@ -217,7 +205,12 @@ def test_the_chord_check_ends_newton_where_newton_would(default_dot, monkeypatch
     1e-8 t), and one factorization fewer (the last iteration's)."""
     from dotfe.continuation import NewtonOptions, newton
     problem = default_dot.clamped_problem(_tangent(default_dot.model, pressure=-20e3, field=-0.2))
-    made, runs = _counting_factorizations(monkeypatch), []
+    made, runs, factorize = [], [], Problem.factorize
+
+    def counted(self, K):
+        made.append(1)
+        return factorize(self, K)
+    monkeypatch.setattr(Problem, "factorize", counted)
     for opts in (NewtonOptions(chord_step=0.0), NewtonOptions()):
         made.clear()
         u, its = newton(problem, default_dot.u_on, 0.0, opts)
