@@ -26,9 +26,10 @@ sysdeps:
 run: $(VENV)/.installed sysdeps
 	$(VENV)/bin/braille-sim type "Hello, world!"
 
-# the whole suite, slow validation included (a few minutes on 2 cores): what CI runs
+# the whole suite, slow validation included, on two processes (a file's tests stay on one, so
+# its module fixtures are built once; about 7 minutes on 2 cores): what CI runs
 test: $(VENV)/.installed sysdeps
-	$(PY) -m pytest -q -rs -m "(slow or not slow) and not long"
+	$(PY) -m pytest -q -rs -n 2 --dist loadfile -m "(slow or not slow) and not long"
 
 # the production 3-D meshes (issue 16's validation; minutes each, not in CI)
 test-long: $(VENV)/.installed sysdeps
