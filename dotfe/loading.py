@@ -92,7 +92,8 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
 
     The common engine of the critical field, the critical pressure and the blocking force. The
     path ends once the load has fallen ``unload`` (default ``SNAP_UNLOAD``) below a global fold;
-    with ``ends_flat`` it also ends, fold or not, when the pole reaches the clamp plane.
+    with ``ends_flat`` it also ends, fold or not, when the pole reaches the clamp plane, at the
+    plane (a fold the last step passed beyond it is not on the path).
     """
     unload = SNAP_UNLOAD if unload is None else unload
     start = fab.pole_deflection(u_start)
@@ -104,6 +105,13 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
     def snapped(point, history):
         if point.lam < lam_start - 0.5 * scale:
             raise ContinuationFailure("the path turned back to negative load before snapping")
+        # a step past the clamp plane ends the path at the plane, and only then is the step
+        # looked at for a fold: one beyond the plane is not on the path (at t = 0.05 mm,
+        # lambda = 0.15 a change of the corrector's steps took the last step past such a fold,
+        # and F became its load, 1.6 % above the force at the plane)
+        flat = ends_flat and fab.pole_deflection(point.u) * np.sign(start) <= 0
+        if flat:
+            point = history[-1] = _flat_point(fab, tracer, history[-2], point, start)
         if len(history) >= 2 and history[-2].tangent_lam > 0 >= point.tangent_lam:
             fold = tracer.locate_fold(history[-2], point)
             if fold is not point and fold is not history[-2]:
@@ -112,10 +120,7 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
         glob = [f.load for f in folds if f.kind == "global"]
         watch.check(point, bool(glob))
         # past the snap the unstable branch only unloads; surface folds there are irrelevant
-        if glob and point.lam < (1.0 - unload) * max(p.lam for p in history):
-            return True
-        if ends_flat and fab.pole_deflection(point.u) * np.sign(start) <= 0:
-            history[-1] = _flat_point(fab, tracer, history[-2], point, start)
+        if flat or glob and point.lam < (1.0 - unload) * max(p.lam for p in history):
             return True
         # the pole may cross the clamp plane before the snap (large D/t): only a pole that has
         # gone most of the way to the mirror state without a global fold ends the search

@@ -61,3 +61,40 @@ def test_a_follow_up_gets_its_tasks_result_and_comes_after_the_tasks(workers):
     tasks = [lambda: 10, lambda: 20, lambda: 30]
     out = run_tasks(tasks, workers, {2: lambda r: r + 3, 0: lambda r: r + 1})
     assert out == [10, 20, 30, 33, 11]
+
+
+class _Pressed:
+    """A stand-in for a pressed dot: the pole sits 1 above the clamp plane less the travel w
+    (dof 0, three stiff dofs beside it), and the force that holds it is f(w) = w (2.2 - w),
+    whose fold (w = 1.1, f = 1.21) lies past the plane (w = 1, f = 1.2)."""
+
+    def pole_deflection(self, u):
+        return 1.0 - u[0]
+
+    @staticmethod
+    def tangent(u, lam, with_tangent=True):
+        import numpy as np
+        import scipy.sparse as sp
+        r = np.r_[u[0] * (2.2 - u[0]) - lam, u[1:]]
+        K = sp.diags(np.r_[2.2 - 2 * u[0], np.ones(3)]).tocsr() if with_tangent else None
+        return r, K, np.r_[-1.0, np.zeros(3)]
+
+
+@pytest.mark.parametrize("first, largest", [(0.5, 2.0), (0.9, 1.8)])
+def test_a_path_that_ends_flat_takes_no_fold_beyond_the_clamp_plane(first, largest):
+    """With ``ends_flat`` the path ends where the pole reaches the clamp plane, even where its
+    last step went on past a fold: the force's largest value is the plane's f(1) = 1.2, not the
+    fold's 1.21 beyond it (the analytic force law of ``_Pressed``; the plane located to
+    ``FLAT_TOL``). With these two step settings the last step lands past the fold (w = 1.22
+    and 1.11); before, the fold was located and inserted into the path, and F took its load (as
+    at t = 0.05 mm, lambda = 0.15, 1.6 % above the force at the plane, where a change of the
+    corrector moved the last step)."""
+    import numpy as np
+    from dotfe.continuation import Problem
+    from dotfe.loading import trace_snap
+    problem = Problem(_Pressed.tangent, 4, np.array([], int), np.array([]))
+    steps = TraceOptions(ds=first, ds_max=largest, target_iterations=6)
+    snap = trace_snap(_Pressed(), problem, np.zeros(4), 0.0, opts=steps, ends_flat=True)
+    assert snap.path[-2].u[0] < 1.0 and snap.path[-1].u[0] == pytest.approx(1.0, abs=1e-7)
+    assert max(p.lam for p in snap.path) == pytest.approx(1.2, rel=1e-6)
+    assert all(f.pole_deflection >= 0 for f in snap.folds)
