@@ -120,7 +120,7 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
         glob = [f.load for f in folds if f.kind == "global"]
         watch.check(point, bool(glob))
         # past the snap the unstable branch only unloads; surface folds there are irrelevant
-        if flat or glob and point.lam < (1.0 - unload) * max(p.lam for p in history):
+        if flat or (glob and point.lam < (1.0 - unload) * max(p.lam for p in history)):
             return True
         # the pole may cross the clamp plane before the snap (large D/t): only a pole that has
         # gone most of the way to the mirror state without a global fold ends the search
