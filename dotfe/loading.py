@@ -18,7 +18,8 @@ from dotfe.stability import critical_mode, LOCAL_MODE_PARTICIPATION
 FIELD_SCALE = 0.1       # T, arclength metric scale of a field
 PRESSURE_SCALE = 1e4    # Pa, arclength metric scale of a pressure
 SNAP_UNLOAD = 0.01      # past a global fold, a 1 % fall of the load confirms the snap
-FLAT_TOL = 1e-7         # a path that ends flat: its last point's pole, of the start's
+FLAT_TOL = 1e-7         # a path that ends flat: its last point's pole, of the start's ...
+FLAT_LOCATED = 1e-3     # ... and farther than this from the plane it was not located
 SNAP_TRACE = TraceOptions(ds=0.1, ds_max=0.8, target_iterations=5)   # the load paths' steps
 
 
@@ -103,8 +104,6 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
     watch = _SurfaceWatch(problem, scale)
 
     def snapped(point, history):
-        if point.lam < lam_start - 0.5 * scale:
-            raise ContinuationFailure("the path turned back to negative load before snapping")
         # a step past the clamp plane ends the path at the plane, and only then is the step
         # looked at for a fold: one beyond the plane is not on the path (at t = 0.05 mm,
         # lambda = 0.15 a change of the corrector's steps took the last step past such a fold,
@@ -112,6 +111,8 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
         flat = ends_flat and fab.pole_deflection(point.u) * np.sign(start) <= 0
         if flat:
             point = history[-1] = _flat_point(fab, tracer, history[-2], point, start)
+        if point.lam < lam_start - 0.5 * scale:
+            raise ContinuationFailure("the path turned back to negative load before snapping")
         if len(history) >= 2 and history[-2].tangent_lam > 0 >= point.tangent_lam:
             fold = tracer.locate_fold(history[-2], point)
             if fold is not point and fold is not history[-2]:
@@ -144,11 +145,21 @@ def trace_snap(fab, problem, u_start, lam_start, opts=None, unload=None, ends_fl
 
 def _flat_point(fab, tracer, before, past, start):
     """The path's point where the pole reaches the clamp plane, between ``before`` and
-    ``past``: located to FLAT_TOL of the starting deflection."""
+    ``past``: located to FLAT_TOL of the starting deflection. Where the states solved between
+    them come no nearer than FLAT_LOCATED, the nearer of them, if the load falls all through the
+    step (d lam/ds <= 0 at both ends: the load at the plane lies below ``before``'s, so the
+    path's largest load is known without it); else a ``ContinuationFailure`` (the load at the
+    plane, which may be the blocking force, is not known)."""
     tol = FLAT_TOL * abs(start)
     ends, _ = tracer.bracket(before, past, lambda p: fab.pole_deflection(p.u) * np.sign(start),
                              lambda f, ends, a, b: abs(f) < tol)
-    return min(ends, key=lambda end: abs(end[1]))[0]
+    point, side = min(ends, key=lambda end: abs(end[1]))
+    falling = before.tangent_lam <= 0 and past.tangent_lam <= 0
+    if abs(side) > FLAT_LOCATED * abs(start) and not falling:
+        raise ContinuationFailure(f"the pole's crossing of the clamp plane was not located (the "
+                                  f"nearest state solved {abs(side) / abs(start):.2g} of the "
+                                  f"rise from it, at load {point.lam:.6g})")
+    return point
 
 
 class SurfaceInstability(ContinuationFailure):

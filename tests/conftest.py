@@ -59,15 +59,19 @@ def pytest_runtest_setup(item):
 
 @pytest.fixture(scope="session", autouse=True)
 def private_build_cache(tmp_path_factory):
-    """The tests' device builds go to a cache of their own (shared by the session), never the
-    user's: ``controller.build_cache`` reads $BRAILLE_SIM_CACHE."""
-    old = os.environ.get("BRAILLE_SIM_CACHE")
-    os.environ["BRAILLE_SIM_CACHE"] = str(tmp_path_factory.mktemp("build_cache"))
+    """The tests' device builds and drive pulses go to caches of their own (shared by the
+    session), never the user's: ``controller.build_cache`` reads $BRAILLE_SIM_CACHE and
+    ``coils.drive`` $BRAILLE_SIM_PULSE_LIBRARY."""
+    names = {"BRAILLE_SIM_CACHE": "build_cache", "BRAILLE_SIM_PULSE_LIBRARY": "pulses"}
+    old = {name: os.environ.get(name) for name in names}
+    for name, folder in names.items():
+        os.environ[name] = str(tmp_path_factory.mktemp(folder))
     yield
-    if old is None:
-        os.environ.pop("BRAILLE_SIM_CACHE", None)
-    else:
-        os.environ["BRAILLE_SIM_CACHE"] = old
+    for name, value in old.items():
+        if value is None:
+            os.environ.pop(name, None)
+        else:
+            os.environ[name] = value
 
 
 @pytest.fixture(scope="session")

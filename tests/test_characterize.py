@@ -89,12 +89,34 @@ def test_a_path_that_ends_flat_takes_no_fold_beyond_the_clamp_plane(first, large
     and 1.11); before, the fold was located and inserted into the path, and F took its load (as
     at t = 0.05 mm, lambda = 0.15, 1.6 % above the force at the plane, where a change of the
     corrector moved the last step)."""
+    snap = _press(first, largest)
+    assert snap.path[-2].u[0] < 1.0 and snap.path[-1].u[0] == pytest.approx(1.0, abs=1e-7)
+    assert max(p.lam for p in snap.path) == pytest.approx(1.2, rel=1e-6)
+    assert not snap.folds                   # the one fold lies past the plane
+
+
+def _press(first, largest):
+    """``_Pressed`` traced as ``reading.blocking_force`` traces a dot, with these steps."""
     import numpy as np
     from dotfe.continuation import Problem
+    from dotfe.indenter_shape import SNAP_FORCE_DROP
     from dotfe.loading import trace_snap
     problem = Problem(_Pressed.tangent, 4, np.array([], int), np.array([]))
     steps = TraceOptions(ds=first, ds_max=largest, target_iterations=6)
-    snap = trace_snap(_Pressed(), problem, np.zeros(4), 0.0, opts=steps, ends_flat=True)
-    assert snap.path[-2].u[0] < 1.0 and snap.path[-1].u[0] == pytest.approx(1.0, abs=1e-7)
-    assert max(p.lam for p in snap.path) == pytest.approx(1.2, rel=1e-6)
-    assert all(f.pole_deflection >= 0 for f in snap.folds)
+    return trace_snap(_Pressed(), problem, np.zeros(4), 0.0, opts=steps, unload=SNAP_FORCE_DROP,
+                      ends_flat=True)
+
+
+def test_a_crossing_of_the_clamp_plane_not_located_is_a_failure(monkeypatch):
+    """Where no state between the last two path points converges, the plane is not located;
+    where the force still rises there, the force at the plane (F) is not known: the path fails,
+    saying so, instead of ending at the nearer of the two points with a force short of the
+    plane's. (Where the force falls all through the step, F is known and the path ends at the
+    nearer point, as at t = 0.025 mm, lambda = 0.15 past its second fold, F 3.3419 mN.)"""
+    from dotfe.continuation import ContinuationFailure, Tracer
+
+    def fails(self, *args, **kwargs):
+        raise FloatingPointError("no state here")
+    monkeypatch.setattr(Tracer, "_between", fails)
+    with pytest.raises(ContinuationFailure, match="clamp plane was not located"):
+        _press(0.5, 2.0)
