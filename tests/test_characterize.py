@@ -2,15 +2,18 @@
 processes run its steps."""
 import dataclasses
 
+import numpy as np
 import pytest
+import scipy.sparse as sp
 
 from dotfe.asymmetric import path_stability
 from dotfe.characterize import characterize
-from dotfe.continuation import TraceOptions
+from dotfe.continuation import ContinuationFailure, Problem, TraceOptions, Tracer
 from dotfe.design import DotDesign, Material, MeshSpec
 from dotfe.fabrication import fabricate
 from dotfe.forked import can_fork
-from dotfe.loading import critical_load
+from dotfe.indenter_shape import SNAP_FORCE_DROP
+from dotfe.loading import critical_load, trace_snap
 
 COARSE = MeshSpec(4, 2.0)
 FINE_STEPS = TraceOptions(ds=0.05, ds_max=0.2)                        # about 2.5x the points
@@ -73,8 +76,6 @@ class _Pressed:
 
     @staticmethod
     def tangent(u, lam, with_tangent=True):
-        import numpy as np
-        import scipy.sparse as sp
         r = np.r_[u[0] * (2.2 - u[0]) - lam, u[1:]]
         K = sp.diags(np.r_[2.2 - 2 * u[0], np.ones(3)]).tocsr() if with_tangent else None
         return r, K, np.r_[-1.0, np.zeros(3)]
@@ -97,10 +98,6 @@ def test_a_path_that_ends_flat_takes_no_fold_beyond_the_clamp_plane(first, large
 
 def _press(first, largest):
     """``_Pressed`` traced as ``reading.blocking_force`` traces a dot, with these steps."""
-    import numpy as np
-    from dotfe.continuation import Problem
-    from dotfe.indenter_shape import SNAP_FORCE_DROP
-    from dotfe.loading import trace_snap
     problem = Problem(_Pressed.tangent, 4, np.array([], int), np.array([]))
     steps = TraceOptions(ds=first, ds_max=largest, target_iterations=6)
     return trace_snap(_Pressed(), problem, np.zeros(4), 0.0, opts=steps, unload=SNAP_FORCE_DROP,
@@ -113,8 +110,6 @@ def test_a_crossing_of_the_clamp_plane_not_located_is_a_failure(monkeypatch):
     saying so, instead of ending at the nearer of the two points with a force short of the
     plane's. (Where the force falls all through the step, F is known and the path ends at the
     nearer point, as at t = 0.025 mm, lambda = 0.15 past its second fold, F 3.3419 mN.)"""
-    from dotfe.continuation import ContinuationFailure, Tracer
-
     def fails(self, *args, **kwargs):
         raise FloatingPointError("no state here")
     monkeypatch.setattr(Tracer, "_between", fails)
